@@ -1,0 +1,88 @@
+#pragma once
+// Every tunable of the chapter-4 face detector in one place. Defaults are the source document's
+// values where it gives one (thesis.txt, chapter 4); the others are marked "ours" and explained
+// in core/detect/README.md.
+
+namespace mf::detect {
+
+struct LuminanceConfig {
+    // Off by default (ours): on faces-dev eq. 4.1 turned warm backgrounds into skin, added false
+    // positives and found no extra face (README); --normalise-luminance turns it on.
+    bool enabled = false;
+    double ratioLow = 0.9;   // eq. 4.1: Y / (0.5 (Cb + Cr)) in [0.9, 1] leaves Y unchanged
+    double ratioHigh = 1.0;
+};
+
+struct SkinConfig {
+    int medianKernel = 3;       // median smoothing before segmentation (section 4.2); odd, 1 = off
+    bool useRgbTable = true;    // Table 4.1
+    // Table 4.1's band R in [151, 200] prints R-G in [15, 20] then [31, 85], leaving 21..30 (common
+    // light skin) uncovered; we read the first range as [15, 30] (set 20 for the literal table).
+    int band151FirstRGMax = 30;
+    bool requireRgbOrder = true;  // eq. 4.3: R > G > B
+    bool useYCbCrRanges = true;   // eq. 3.25
+    double cbMin = 88.97, cbMax = 130.77;
+    double crMin = 124.62, crMax = 176.12;
+    double yMin = 32.0, yMax = 234.0;
+};
+
+struct RegionConfig {
+    // eq. 4.4: t = max(minAreaPixels, minAreaFraction * image area) (fraction and floor: ours).
+    double minAreaFraction = 0.0005;
+    int minAreaPixels = 80;
+    // eq. 4.5: projection bins below separationFraction * (region width or height) are zeroed.
+    bool separate = true;
+    double separationFraction = 0.15;
+    bool fillHoles = true;         // section 4.3: morphological filling
+    double maxHoleFraction = 0.08; // ... of holes up to this fraction of the region's box (ours)
+    double maxAspect = 2.5;        // eq. 4.6: max(H, W) / min(H, W) < 2.5
+};
+
+struct EyeConfig {
+    // The candidate's grey image is resampled to this width so that the document's pixel radii
+    // (closing 5, closing 3, patch 20) mean the same thing for every face size (ours).
+    int canonicalWidth = 100;
+    // Histogram equalisation of the candidate (chapter 3, "used in the proposed ... algorithm");
+    // off by default (ours): it amplified hair and background valleys and halved the hits.
+    bool equalise = false;
+    int valleyCloseRadius = 5;     // eq. 4.7: F = close(I, disk 5)
+    double valleyFraction = 0.06;  // binarise V keeping this darkest fraction of the upper skin (ours)
+    int minValley = 18;            // and never below this grey difference (ours)
+    double skipTopFraction = 0.1;  // rule 1's projection ignores the top rows (hairline) (ours)
+    int blockCloseRadius = 3;      // closing of the binarised valley image, disk 3
+    double upperFraction = 0.6;    // rule 2: eyes lie in the upper part (document: half)
+    double minAreaRatio = 0.002;   // rule 2: block area / candidate area (document: [0.01, 0.1])
+    double maxAreaRatio = 0.1;
+    double peakTolerance = 0.2;    // rule 1: |eye row - projection peak| <= this * height (ours)
+    double maxEccentricity = 0.97; // rule 3, eq. 4.8 (the document does not give t)
+    double minAreaSimilarity = 0.25;  // rule 3: smaller / larger block area (ours)
+    double minDistance = 0.25;     // rule 4: eye distance in [1/4, 1/2] of the face width
+    double maxDistance = 0.5;
+    double maxTiltDegrees = 30.0;  // ours: the eye line of an upright-ish face
+    double patchRadiusFraction = 0.12;  // rule 5: patch radius 20 px, scaled: fraction of width
+    double minCorrelation = 0.5;   // rule 5, eq. 4.9
+    bool mirrorSecondEye = true;   // compare one eye with the mirror image of the other (ours)
+};
+
+// The face box around the eye pair, eq. 4.12's distances d1..d4 as multiples of the eye distance.
+struct FaceBoxConfig {
+    double left = 0.65;    // d1
+    double right = 0.65;   // d2
+    double above = 0.55;   // d3
+    double below = 1.75;   // d4
+};
+
+struct DetectorConfig {
+    // Images are processed at a long side of at most this many pixels (0 = full size; ours, for
+    // speed: the method's cost grows with the pixel count while faces stay findable).
+    int workingLongSide = 640;
+    LuminanceConfig luminance;
+    SkinConfig skin;
+    RegionConfig regions;
+    EyeConfig eyes;
+    FaceBoxConfig box;
+    // Detected boxes overlapping more than this (IoU) with a better one are dropped (ours).
+    double duplicateIoU = 0.3;
+};
+
+}  // namespace mf::detect

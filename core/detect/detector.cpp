@@ -1,0 +1,101 @@
+#include "core/detect/detector.h"
+
+#include "core/detect/colour.h"
+#include "core/detect/eyes.h"
+#include "core/detect/matching.h"
+#include "core/detect/regions.h"
+#include "core/detect/skin.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace mf::detect {
+
+Status checkColourImage(const cv::Mat& image) {
+    if (image.empty()) return Error{"the image is empty (0x0 pixels)"};
+    if (image.type() != CV_8UC3) return Error{"the image is not 8-bit, 3-channel colour"};
+    if (!isColourImage(image))
+        return Error{"the image is greyscale: the skin-colour method (chapter 4) needs a colour photo"};
+    return {};
+}
+
+namespace {
+
+// Keeps the better-scoring of faces whose boxes overlap by more than maxIoU.
+std::vector<Face> dropDuplicates(std::vector<Face> faces, double maxIoU) {
+    std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) { return a.score > b.score; });
+    std::vector<Face> kept;
+    for (const Face& f : faces)
+        if (std::none_of(kept.begin(), kept.end(), [&](const Face& k) { return iou(k.boundingBox(), f.boundingBox()) > maxIoU; }))
+            kept.push_back(f);
+    return kept;
+}
+
+}  // namespace
+
+Result<std::vector<Face>> detectFaces(const cv::Mat& bgr, const DetectorConfig& config, DetectDebug* debug) {
+    if (Status colour = checkColourImage(bgr); !colour) return colour.error();
+
+    // Work at a bounded resolution; eyes are verified on the full-resolution grey image.
+    const int longSide = std::max(bgr.cols, bgr.rows);
+    const double scale = config.workingLongSide > 0 && longSide > config.workingLongSide
+                             ? static_cast<double>(config.workingLongSide) / longSide : 1.0;
+    cv::Mat work;
+    if (scale < 1.0) cv::resize(bgr, work, {}, scale, scale, cv::INTER_AREA);
+    else work = bgr;
+
+    const NormalisedImage normalised = normaliseLuminance(work, config.luminance);  // eq. 4.1
+    const cv::Mat skin = segmentSkin(normalised.bgr, config.skin);                  // eqs. 4.2, 4.3, 3.25
+    CandidateDebug candidateDebug;
+    const std::vector<Candidate> candidates = findCandidates(skin, config.regions, debug ? &candidateDebug : nullptr);
+
+    cv::Mat grey;
+    cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+    if (debug) {
+        debug->skin = skin;
+        debug->noiseReduced = candidateDebug.noiseReduced;
+        debug->candidates = candidateDebug.candidates;
+        debug->eyes = cv::Mat::zeros(work.size(), CV_8U);
+        debug->luminanceRatio = normalised.ratio;
+        debug->luminanceAdjusted = normalised.adjusted;
+    }
+
+    std::vector<Face> faces;
+    const cv::Rect imageRect(0, 0, bgr.cols, bgr.rows);
+    for (const Candidate& c : candidates) {
+        const cv::Rect full = cv::Rect(cvRound(c.box.x / scale), cvRound(c.box.y / scale),
+                                       cvRound(c.box.width / scale), cvRound(c.box.height / scale)) & imageRect;
+        if (full.width < 4 || full.height < 4) continue;
+        EyeDebug eyeDebug;
+        const auto eyes = findEyePair(grey(full), c.mask, config.eyes, debug ? &eyeDebug : nullptr);
+        if (debug && !eyeDebug.blocks.empty()) {
+            cv::Mat blocks;
+            cv::resize(eyeDebug.blocks, blocks, c.box.size(), 0, 0, cv::INTER_NEAREST);
+            debug->eyes(c.box).setTo(255, blocks);
+        }
+        if (!eyes) continue;
+        const cv::Point2f offset(static_cast<float>(full.x), static_cast<float>(full.y));
+        faces.push_back(faceFromEyes(eyes->left + offset, eyes->right + offset, config.box, eyes->similarity));
+    }
+    return dropDuplicates(std::move(faces), config.duplicateIoU);
+}
+
+cv::Mat drawFaces(const cv::Mat& bgr, const std::vector<Face>& faces) {
+    cv::Mat out = bgr.clone();
+    const int thickness = std::max(1, std::max(out.cols, out.rows) / 400);
+    for (const Face& f : faces) {
+        std::vector<cv::Point> corners(f.corners.begin(), f.corners.end());
+        cv::polylines(out, corners, true, {0, 255, 0}, thickness, cv::LINE_AA);
+        for (cv::Point2f eye : {f.leftEye, f.rightEye})
+            cv::circle(out, eye, 2 * thickness + 1, {0, 0, 255}, cv::FILLED, cv::LINE_AA);
+        char label[16];
+        std::snprintf(label, sizeof label, "%.2f", f.score);
+        cv::putText(out, label, corners[0], cv::FONT_HERSHEY_SIMPLEX, 0.4 * thickness, {0, 255, 0}, thickness);
+    }
+    return out;
+}
+
+}  // namespace mf::detect

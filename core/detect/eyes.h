@@ -1,0 +1,42 @@
+#pragma once
+// Eye-pair verification of a face candidate (section 4.4): the valley image (eq. 4.7), its
+// horizontal projection, binarisation, closing, and rules 1-5 with the correlation of eq. 4.9.
+
+#include "core/detect/config.h"
+
+#include <opencv2/core.hpp>
+
+#include <optional>
+
+namespace mf::detect {
+
+// Eq. 4.7: V = close(I, disk of radius) - I; dark, small features (eyes, brows) come out bright.
+cv::Mat valleyImage(const cv::Mat& grey, int radius);
+
+// A round structuring element of the given radius (the document's "disk").
+cv::Mat disk(int radius);
+
+// Eccentricity of the ellipse with the same second moments as a region (eq. 4.8's e(S)).
+double eccentricity(const cv::Moments& m);
+
+// Eq. 4.9, the correlation coefficient of the two discs of this radius centred at a and b
+// (the second mirrored left-right when mirror is set). In [-1, 1]; 0 when either disc is flat.
+double patchCorrelation(const cv::Mat& grey, cv::Point2f a, cv::Point2f b, int radius, bool mirror);
+
+struct EyePair {
+    cv::Point2f left, right;  // in the candidate's pixels (left = smaller x)
+    double similarity = 0.0;  // eq. 4.9 of the chosen pair
+};
+
+struct EyeDebug {
+    cv::Mat blocks;  // the binarised, closed valley blocks at the canonical width (Figure 4.4 (e))
+    int blocksKept = 0, pairsTested = 0;  // blocks passing rules 1-3, pairs passing rule 4
+    double bestCorrelation = -1.0;
+};
+
+// Looks for the eye pair in a candidate: its grey crop (CV_8U) and filled skin mask (any
+// resolution with the same aspect; it is resampled with the crop).
+std::optional<EyePair> findEyePair(const cv::Mat& grey, const cv::Mat& mask, const EyeConfig& config,
+                                   EyeDebug* debug = nullptr);
+
+}  // namespace mf::detect

@@ -1,0 +1,128 @@
+#pragma once
+// Rational tensor-product B-spline (NURBS) surfaces: validation, points, partial derivatives up to
+// total order 2 (The NURBS Book A3.6 on the homogeneous surface, then A4.4) and unit normals.
+//
+// Layout: rows x cols control points, row-major; control point (i, j) is controlPoints[i * cols + j],
+// i runs along u (knotsU, degreeU), j along v. This is the ZSM layout (`r` rows = u, `c` columns = v).
+//
+// Tangent-plane convention: the normal is N = (dS/du x dS/dv) / |dS/du x dS/dv|, right-handed. For
+// S(u, v) = (u, v, 0) it is +z. The generic face orients u and v so that N points out of the face.
+// Where dS/du x dS/dv vanishes (a collapsed edge or corner, e.g. a triangular patch), the normal is
+// taken at a parameter nudged towards the domain centre by 1e-7 of its range (float: 1e-4), the
+// limit of the normal at such points to that accuracy.
+
+#include "core/nurbs/basis.h"
+#include "core/nurbs/homogeneous.h"
+#include "core/nurbs/knots.h"
+
+#include <array>
+#include <limits>
+#include <vector>
+
+namespace mf {
+
+template <class T>
+struct Surface {
+    int degreeU = 3;
+    int degreeV = 3;
+    std::vector<T> knotsU;  // rows + degreeU + 1 values
+    std::vector<T> knotsV;  // cols + degreeV + 1 values
+    int rows = 0;           // control points along u
+    int cols = 0;           // control points along v
+    std::vector<Vec4<T>> controlPoints;  // homogeneous, row-major
+
+    Vec4<T>& at(int i, int j) { return controlPoints[static_cast<size_t>(i) * cols + j]; }
+    const Vec4<T>& at(int i, int j) const { return controlPoints[static_cast<size_t>(i) * cols + j]; }
+    T uStart() const { return knotsU[static_cast<size_t>(degreeU)]; }
+    T uEnd() const { return knotsU[static_cast<size_t>(rows)]; }
+    T vStart() const { return knotsV[static_cast<size_t>(degreeV)]; }
+    T vEnd() const { return knotsV[static_cast<size_t>(cols)]; }
+};
+
+template <class T>
+Status validateSurface(const Surface<T>& s) {
+    if (s.rows < 1 || s.cols < 1 || s.controlPoints.size() != static_cast<size_t>(s.rows) * static_cast<size_t>(s.cols))
+        return Error{"the control net holds " + std::to_string(s.controlPoints.size()) + " points, not rows x cols = " +
+                     std::to_string(s.rows) + " x " + std::to_string(s.cols)};
+    if (Status k = validateKnots<T>(s.knotsU, s.degreeU, s.rows); !k) return Error{"u knots: " + k.message()};
+    if (Status k = validateKnots<T>(s.knotsV, s.degreeV, s.cols); !k) return Error{"v knots: " + k.message()};
+    const int cols = s.cols;
+    return validateControlPoints<T>(s.controlPoints, [cols](size_t i) {
+        return "control point (" + std::to_string(i / cols) + "," + std::to_string(i % cols) + ")";
+    });
+}
+
+// derivs[k][l] = d^(k+l) S / du^k dv^l for k + l <= order (order <= kMaxDerivative).
+template <class T>
+using SurfaceDerivs = std::array<std::array<Vec3<T>, kMaxDerivative + 1>, kMaxDerivative + 1>;
+
+template <class T>
+SurfaceDerivs<T> surfaceDerivatives(const Surface<T>& s, T u, T v, int order) {
+    const int p = s.degreeU, q = s.degreeV;
+    const int spanU = findSpan<T>(s.knotsU, p, u);
+    const int spanV = findSpan<T>(s.knotsV, q, v);
+    BasisDerivs<T> nu, nv;
+    basisDerivatives<T>(s.knotsU, spanU, u, p, order, nu);
+    basisDerivatives<T>(s.knotsV, spanV, v, q, order, nv);
+
+    // Homogeneous derivatives A[k][l] (The NURBS Book A3.6).
+    std::array<std::array<Vec4<T>, kMaxDerivative + 1>, kMaxDerivative + 1> a{};
+    for (int k = 0; k <= order; ++k) {
+        Vec4<T> temp[kMaxOrder];
+        for (int sv = 0; sv <= q; ++sv) {
+            temp[sv] = Vec4<T>(0);
+            for (int r = 0; r <= p; ++r) temp[sv] += nu[k][r] * s.at(spanU - p + r, spanV - q + sv);
+        }
+        for (int l = 0; l <= order - k; ++l)
+            for (int sv = 0; sv <= q; ++sv) a[k][l] += nv[l][sv] * temp[sv];
+    }
+
+    // Rational derivatives (The NURBS Book eq. 4.20, A4.4).
+    static_assert(kMaxDerivative == 2, "binomial table below covers orders 0..2");
+    static constexpr int binomial[3][3] = {{1, 0, 0}, {1, 1, 0}, {1, 2, 1}};
+    SurfaceDerivs<T> skl{};
+    for (int k = 0; k <= order; ++k) {
+        for (int l = 0; l <= order - k; ++l) {
+            Vec3<T> v3(a[k][l]);
+            for (int j = 1; j <= l; ++j) v3 -= T(binomial[l][j]) * a[0][j].w * skl[k][l - j];
+            for (int i = 1; i <= k; ++i) {
+                v3 -= T(binomial[k][i]) * a[i][0].w * skl[k - i][l];
+                Vec3<T> v2(0);
+                for (int j = 1; j <= l; ++j) v2 += T(binomial[l][j]) * a[i][j].w * skl[k - i][l - j];
+                v3 -= T(binomial[k][i]) * v2;
+            }
+            skl[k][l] = v3 / a[0][0].w;
+        }
+    }
+    return skl;
+}
+
+template <class T>
+Vec3<T> surfacePoint(const Surface<T>& s, T u, T v) {
+    return surfaceDerivatives(s, u, v, 0)[0][0];
+}
+
+// Whether du x dv is too short, relative to |du| |dv|, to give a direction.
+template <class T>
+bool normalIsDegenerate(const Vec3<T>& cross, const Vec3<T>& du, const Vec3<T>& dv) {
+    constexpr T tolerance = T(64) * std::numeric_limits<T>::epsilon();
+    return !(glm::dot(cross, cross) > tolerance * tolerance * glm::dot(du, du) * glm::dot(dv, dv));
+}
+
+template <class T>
+Vec3<T> surfaceNormal(const Surface<T>& s, T u, T v) {
+    auto d = surfaceDerivatives(s, u, v, 1);
+    Vec3<T> n = glm::cross(d[1][0], d[0][1]);
+    if (normalIsDegenerate(n, d[1][0], d[0][1])) {
+        const T nudge = std::numeric_limits<T>::digits > 24 ? T(1e-7) : T(1e-4);
+        const T uMid = (s.uStart() + s.uEnd()) / 2, vMid = (s.vStart() + s.vEnd()) / 2;
+        u += (uMid - u) * nudge * T(2);
+        v += (vMid - v) * nudge * T(2);
+        d = surfaceDerivatives(s, u, v, 1);
+        n = glm::cross(d[1][0], d[0][1]);
+    }
+    const T length = glm::length(n);
+    return length > T(0) ? n / length : Vec3<T>(0);
+}
+
+}  // namespace mf

@@ -1,0 +1,3 @@
+include(Catch)
+add_subdirectory(core)
+add_subdirectory(ui)

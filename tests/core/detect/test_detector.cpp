@@ -1,0 +1,64 @@
+#include "core/detect/detector.h"
+
+#include "synthetic_face.h"
+
+#include <catch2/catch.hpp>
+#include <opencv2/imgproc.hpp>
+
+using namespace mf::detect;
+
+TEST_CASE("a skin ellipse with two dark eyes is detected with its eyes", "[detect][detector]") {
+    const test::SyntheticFace face = test::makeSyntheticFace();
+    DetectDebug debug;
+    const auto faces = detectFaces(face.image, DetectorConfig{}, &debug);
+    REQUIRE(faces.ok());
+    REQUIRE(faces->size() == 1);
+    const Face& f = faces->front();
+    CHECK(cv::norm(f.leftEye - face.leftEye) < 2.5);
+    CHECK(cv::norm(f.rightEye - face.rightEye) < 2.5);
+    CHECK(std::abs(f.tiltDegrees) < 2.0);
+    CHECK((f.boundingBox() & cv::Rect2d(90, 80, 120, 160)).area() > 0.5 * f.boundingBox().area());
+    CHECK(cv::countNonZero(debug.skin) > 0);
+    CHECK(debug.eyes.size() == face.image.size());
+}
+
+TEST_CASE("a tilted synthetic face gives the tilt of its eye line", "[detect][detector]") {
+    const test::SyntheticFace face = test::makeSyntheticFace(20.0);  // anticlockwise on screen
+    const auto faces = detectFaces(face.image);
+    REQUIRE(faces.ok());
+    REQUIRE(faces->size() == 1);
+    CHECK(faces->front().tiltDegrees == Approx(-20.0).margin(3.0));
+    CHECK(cv::norm(faces->front().leftEye - face.leftEye) < 3.0);
+}
+
+TEST_CASE("a skin-coloured bar is rejected by the aspect rule", "[detect][detector]") {
+    cv::Mat image(300, 400, CV_8UC3, test::kBackgroundBgr);
+    cv::rectangle(image, cv::Rect(20, 120, 360, 60), test::kSkinBgr, cv::FILLED);
+    for (int x : {150, 200}) cv::ellipse(image, {x, 140}, {9, 5}, 0, 0, 360, {40, 40, 60}, cv::FILLED);
+    const auto faces = detectFaces(image);
+    REQUIRE(faces.ok());
+    CHECK(faces->empty());
+}
+
+TEST_CASE("greyscale and empty images are errors, not empty results", "[detect][detector]") {
+    const test::SyntheticFace face = test::makeSyntheticFace();
+    cv::Mat grey, grey3;
+    cv::cvtColor(face.image, grey, cv::COLOR_BGR2GRAY);
+    cv::cvtColor(grey, grey3, cv::COLOR_GRAY2BGR);
+    const auto fromGrey3 = detectFaces(grey3);
+    REQUIRE_FALSE(fromGrey3.ok());
+    CHECK_THAT(fromGrey3.error().message, Catch::Contains("greyscale"));
+    CHECK_FALSE(detectFaces(grey).ok());
+    const auto empty = detectFaces(cv::Mat());
+    REQUIRE_FALSE(empty.ok());
+    CHECK_THAT(empty.error().message, Catch::Contains("empty"));
+}
+
+TEST_CASE("drawFaces draws on a copy", "[detect][detector]") {
+    const test::SyntheticFace face = test::makeSyntheticFace();
+    const auto faces = detectFaces(face.image);
+    REQUIRE(faces.ok());
+    const cv::Mat drawn = drawFaces(face.image, *faces);
+    CHECK(drawn.size() == face.image.size());
+    CHECK(cv::norm(drawn, face.image, cv::NORM_L1) > 0.0);
+}

@@ -1,0 +1,49 @@
+// The faces-dev evaluation (issue 6): the chapter-4 detector and the Haar baseline on the same
+// photos. Floors sit slightly below the measured figures so that a regression fails.
+
+#include "core/detect/detector.h"
+#include "core/detect/evaluation.h"
+#include "core/detect/haar_baseline.h"
+
+#include <catch2/catch.hpp>
+#include <opencv2/core/utility.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+
+using namespace mf::detect;
+
+TEST_CASE("faces-dev: detection figures against the Haar baseline", "[detect][devset]") {
+    const std::filesystem::path csv = std::filesystem::path(MIMICFACE_FACES_DEV_DIR) / "annotations.csv";
+    if (!std::filesystem::exists(csv)) {
+        WARN("SKIPPED: " << csv.string() << " not found (set MIMICFACE_FACES_DEV_DIR)");
+        std::exit(77);  // ctest's SKIP_RETURN_CODE for this binary: reported as skipped, not passed
+    }
+    const auto set = readAnnotations(csv.string());
+    REQUIRE(set.ok());
+    auto haar = HaarDetector::load();
+    REQUIRE(haar.ok());
+    const BoxDetector ours = [](const cv::Mat& bgr) -> mf::Result<std::vector<cv::Rect2d>> {
+        auto faces = detectFaces(bgr);
+        if (!faces) return faces.error();
+        std::vector<cv::Rect2d> boxes;
+        for (const Face& f : *faces) boxes.push_back(f.boundingBox());
+        return boxes;
+    };
+    const BoxDetector baseline = [&](const cv::Mat& bgr) -> mf::Result<std::vector<cv::Rect2d>> { return haar->detect(bgr); };
+    cv::setNumThreads(1);
+    const auto results = evaluateDetectors(csv.string(), *set, {ours, baseline}, 1);
+    REQUIRE(results.ok());
+    const EvalSummary& mine = (*results)[0];
+    const EvalSummary& viola = (*results)[1];
+    INFO("ours " << mine.hits << "/" << mine.faces << " FP " << mine.falsePositives << "; Haar " << viola.hits << "/"
+                 << viola.faces << " FP " << viola.falsePositives);
+    CHECK(mine.images == 12);
+    CHECK(mine.faces == 28);
+    // Measured: 6/28 hits, 0 false positives (README). The targets of issue 6 are not reached.
+    CHECK(mine.hits >= 5);
+    CHECK(mine.falsePositives <= 2);
+    // The scoring reproduces faces-dev/BASELINE.md for the Haar cascade (24/28, 3 false positives).
+    CHECK(viola.hits == 24);
+    CHECK(viola.falsePositives == 3);
+}

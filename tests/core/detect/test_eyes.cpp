@@ -1,0 +1,55 @@
+#include "core/detect/eyes.h"
+
+#include "synthetic_face.h"
+
+#include <catch2/catch.hpp>
+#include <opencv2/imgproc.hpp>
+
+using namespace mf::detect;
+
+TEST_CASE("the valley image (eq. 4.7) is bright on small dark features only", "[detect][eyes]") {
+    cv::Mat grey(60, 60, CV_8U, cv::Scalar(200));
+    cv::circle(grey, {20, 30}, 3, 50, cv::FILLED);            // eye-sized: inside the disk
+    grey(cv::Rect(40, 0, 20, 60)).setTo(50);                  // a wide dark area
+    const cv::Mat valley = valleyImage(grey, 5);
+    CHECK(valley.at<uchar>(30, 20) == 150);
+    CHECK(valley.at<uchar>(30, 50) == 0);
+    CHECK(valley.at<uchar>(10, 10) == 0);
+}
+
+TEST_CASE("eccentricity: 0 for a disc, near 1 for a line", "[detect][eyes]") {
+    cv::Mat disc = cv::Mat::zeros(40, 40, CV_8U), line = disc.clone();
+    cv::circle(disc, {20, 20}, 10, 255, cv::FILLED);
+    line(cv::Rect(5, 19, 30, 2)).setTo(255);
+    CHECK(eccentricity(cv::moments(disc, true)) < 0.1);
+    CHECK(eccentricity(cv::moments(line, true)) > 0.99);
+}
+
+TEST_CASE("patchCorrelation (eq. 4.9) of mirror-image eyes", "[detect][eyes]") {
+    cv::Mat grey(40, 80, CV_8U, cv::Scalar(180));
+    cv::ellipse(grey, {18, 20}, {8, 4}, 20, 0, 360, 40, cv::FILLED);
+    cv::ellipse(grey, {62, 20}, {8, 4}, -20, 0, 360, 40, cv::FILLED);  // the mirror image
+    CHECK(patchCorrelation(grey, {18, 20}, {62, 20}, 10, true) > 0.95);  // equal up to rasterisation
+    CHECK(patchCorrelation(grey, {18, 20}, {62, 20}, 10, false) < 0.9);
+    CHECK(patchCorrelation(cv::Mat(40, 80, CV_8U, cv::Scalar(9)), {18, 20}, {62, 20}, 10, true) == 0.0);
+}
+
+TEST_CASE("findEyePair finds the two eyes of a synthetic face", "[detect][eyes]") {
+    const test::SyntheticFace face = test::makeSyntheticFace();
+    const cv::Rect box(90, 80, 121, 161);  // the skin ellipse's box
+    cv::Mat grey, mask = cv::Mat::zeros(box.size(), CV_8U);
+    cv::cvtColor(face.image(box), grey, cv::COLOR_BGR2GRAY);
+    cv::ellipse(mask, {60, 80}, {60, 80}, 0, 0, 360, 255, cv::FILLED);
+    const auto eyes = findEyePair(grey, mask, EyeConfig{});
+    REQUIRE(eyes);
+    const cv::Point2f offset(box.tl());
+    CHECK(cv::norm(eyes->left + offset - face.leftEye) < 2.5);
+    CHECK(cv::norm(eyes->right + offset - face.rightEye) < 2.5);
+    CHECK(eyes->similarity > 0.9);
+}
+
+TEST_CASE("findEyePair finds nothing in a blank candidate", "[detect][eyes]") {
+    const cv::Mat grey(100, 80, CV_8U, cv::Scalar(160)), mask(100, 80, CV_8U, cv::Scalar(255));
+    CHECK_FALSE(findEyePair(grey, mask, EyeConfig{}));
+    CHECK_FALSE(findEyePair(cv::Mat(), cv::Mat(), EyeConfig{}));
+}

@@ -1,0 +1,228 @@
+// mimicface bench: benchmarks that print figures (never timed assertions in tests).
+//   cpu-eval  grid evaluation of a rational bicubic surface (positions, positions + normals)
+//   fit       reverse computation of 34 curves of 5-25 points
+
+#include "core/nurbs/grid_eval.h"
+#include "core/nurbs/interpolate.h"
+#include "ui/cli/args.h"
+#include "ui/cli/json.h"
+#include "ui/commands.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <random>
+#include <thread>
+
+namespace mf::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Timing {
+    double medianSeconds = 0, bestSeconds = 0;
+    int runs = 0;
+};
+
+// Runs `work` once to warm up, then at least 7 times and for at least `minSeconds` in all.
+Timing measure(const std::function<void()>& work, double minSeconds = 0.5) {
+    work();
+    std::vector<double> seconds;
+    double total = 0;
+    while (seconds.size() < 7 || total < minSeconds) {
+        const auto start = Clock::now();
+        work();
+        const double s = std::chrono::duration<double>(Clock::now() - start).count();
+        seconds.push_back(s);
+        total += s;
+    }
+    std::sort(seconds.begin(), seconds.end());
+    return {seconds[seconds.size() / 2], seconds.front(), static_cast<int>(seconds.size())};
+}
+
+std::string cpuName() {
+    std::ifstream in("/proc/cpuinfo");
+    for (std::string line; std::getline(in, line);)
+        if (line.starts_with("model name"))
+            if (auto colon = line.find(':'); colon != std::string::npos) return line.substr(colon + 2);
+    return "unknown";
+}
+
+void machine(JsonWriter& json) {
+    json.key("machine").beginObject().key("cpu").value(cpuName()).key("hardware_threads").value(static_cast<int>(std::thread::hardware_concurrency())).endObject();
+}
+
+// The benchmark surface: 8 x 8 control points, clamped uniform knots
+// {0,0,0,0,.2,.4,.6,.8,1,1,1,1} in both directions, a wavy sheet with weights in [1, 2].
+Surface<double> benchmarkSurface() {
+    std::mt19937 rng(2026);
+    std::uniform_real_distribution<double> weight(1.0, 2.0), bump(-0.1, 0.1);
+    Surface<double> s;
+    s.rows = s.cols = 8;
+    s.knotsU = s.knotsV = {0, 0, 0, 0, 0.2, 0.4, 0.6, 0.8, 1, 1, 1, 1};
+    for (int i = 0; i < 8; ++i)
+        for (int j = 0; j < 8; ++j) {
+            const Vec3<double> p(i / 7.0, j / 7.0, 0.2 * std::sin(i) * std::cos(j) + bump(rng));
+            s.controlPoints.push_back(homogeneous(p, weight(rng)));
+        }
+    return s;
+}
+
+template <class T>
+Surface<T> convertSurface(const Surface<double>& s) {
+    Surface<T> out;
+    out.degreeU = s.degreeU;
+    out.degreeV = s.degreeV;
+    out.rows = s.rows;
+    out.cols = s.cols;
+    out.knotsU.assign(s.knotsU.begin(), s.knotsU.end());
+    out.knotsV.assign(s.knotsV.begin(), s.knotsV.end());
+    for (const auto& p : s.controlPoints) out.controlPoints.push_back(Vec4<T>(p));
+    return out;
+}
+
+struct EvalFigures {
+    double positions = 0, positionsNormals = 0, prepareMs = 0;  // points per second (median run)
+    double positionsBest = 0, positionsNormalsBest = 0;
+};
+
+template <class T>
+EvalFigures benchGrid(const Surface<double>& surface, int grid, int threads) {
+    std::vector<T> params(static_cast<size_t>(grid));
+    for (int i = 0; i < grid; ++i) params[static_cast<size_t>(i)] = T(i) / T(grid - 1);
+    const Surface<T> s = convertSurface<T>(surface);
+    const auto prepareStart = Clock::now();
+    auto evaluator = SurfaceGridEvaluator<T>::create(s, params, params);
+    EvalFigures f;
+    f.prepareMs = std::chrono::duration<double, std::milli>(Clock::now() - prepareStart).count();
+    std::vector<Vec3<T>> positions(evaluator->numPoints()), normals(evaluator->numPoints());
+    const double points = static_cast<double>(evaluator->numPoints());
+    const Timing p = measure([&] { evaluator->positions(positions, threads); });
+    const Timing pn = measure([&] { evaluator->positionsNormals(positions, normals, threads); });
+    f.positions = points / p.medianSeconds;
+    f.positionsBest = points / p.bestSeconds;
+    f.positionsNormals = points / pn.medianSeconds;
+    f.positionsNormalsBest = points / pn.bestSeconds;
+    return f;
+}
+
+int benchCpuEval(CommandArgs args) {
+    bool json = false;
+    std::string gridText = "512", threadsText = "1";
+    ArgParser parser("bench cpu-eval",
+                     "Grid evaluation of a rational bicubic surface (8 x 8 control points, knots\n"
+                     "{0,0,0,0,.2,.4,.6,.8,1,1,1,1}, weights in [1, 2]) with the CPU evaluator: points per second\n"
+                     "for positions and for positions + normals, float and double (median of >= 7 runs).");
+    parser.flag("json", "print one JSON object", &json);
+    parser.option("grid", "N", "evaluate an N x N grid (default 512)", &gridText);
+    parser.option("threads", "N", "worker threads (default 1)", &threadsText);
+    if (auto exit = parser.parse(args)) return *exit;
+    int grid = 0, threads = 0;
+    try {
+        grid = static_cast<int>(parseInteger(gridText, "--grid", 2, 8192));
+        threads = static_cast<int>(parseInteger(threadsText, "--threads", 1, 256));
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "mimicface bench cpu-eval: %s\n\n%s", e.what(), parser.usage().c_str());
+        return kExitUsage;
+    }
+    const Surface<double> surface = benchmarkSurface();
+    const EvalFigures f = benchGrid<float>(surface, grid, threads);
+    const EvalFigures d = benchGrid<double>(surface, grid, threads);
+    if (json) {
+        JsonWriter out;
+        out.beginObject().key("benchmark").value("cpu-eval").key("grid").value(grid).key("threads").value(threads);
+        out.key("positions_float_pts_per_s").value(f.positions).key("positions_normals_float_pts_per_s").value(f.positionsNormals);
+        out.key("positions_double_pts_per_s").value(d.positions).key("positions_normals_double_pts_per_s").value(d.positionsNormals);
+        out.key("best_run").beginObject().key("positions_float_pts_per_s").value(f.positionsBest);
+        out.key("positions_normals_float_pts_per_s").value(f.positionsNormalsBest).key("positions_double_pts_per_s").value(d.positionsBest);
+        out.key("positions_normals_double_pts_per_s").value(d.positionsNormalsBest).endObject();
+        out.key("prepare_ms").beginObject().key("float").value(f.prepareMs).key("double").value(d.prepareMs).endObject();
+        machine(out);
+        out.endObject();
+        std::puts(out.str().c_str());
+    } else {
+        std::printf("cpu-eval: %d x %d grid, rational bicubic 8 x 8, %d thread(s), median run (best run)\n", grid, grid, threads);
+        std::printf("  positions          float  %7.1f M points/s (%.1f)\n", f.positions / 1e6, f.positionsBest / 1e6);
+        std::printf("  positions+normals  float  %7.1f M points/s (%.1f)\n", f.positionsNormals / 1e6, f.positionsNormalsBest / 1e6);
+        std::printf("  positions          double %7.1f M points/s (%.1f)\n", d.positions / 1e6, d.positionsBest / 1e6);
+        std::printf("  positions+normals  double %7.1f M points/s (%.1f)\n", d.positionsNormals / 1e6, d.positionsNormalsBest / 1e6);
+        std::printf("  machine: %s\n", cpuName().c_str());
+    }
+    return 0;
+}
+
+// 34 curves like the face's features: 5 to 25 points on smooth space curves, seeded.
+std::vector<std::vector<glm::dvec3>> benchmarkCurveData() {
+    std::mt19937 rng(34);
+    std::uniform_real_distribution<double> jitter(-0.05, 0.05), radius(2.0, 8.0);
+    std::vector<std::vector<glm::dvec3>> curves;
+    for (int c = 0; c < 34; ++c) {
+        const int count = 5 + (c * 7) % 21;
+        const double r = radius(rng);
+        std::vector<glm::dvec3> points;
+        for (int k = 0; k < count; ++k) {
+            const double a = 2.5 * k / (count - 1);
+            points.emplace_back(r * std::cos(a) + jitter(rng), r * std::sin(a) + jitter(rng), 0.3 * c + a + jitter(rng));
+        }
+        curves.push_back(std::move(points));
+    }
+    return curves;
+}
+
+int benchFit(CommandArgs args) {
+    bool json = false;
+    ArgParser parser("bench fit",
+                     "Reverse computation of 34 cubic curves of 5 to 25 points each (chord length, Bessel ends),\n"
+                     "including the residual check; milliseconds for all 34 (median of >= 7 runs).");
+    parser.flag("json", "print one JSON object", &json);
+    if (auto exit = parser.parse(args)) return *exit;
+    const auto data = benchmarkCurveData();
+    int points = 0;
+    for (const auto& d : data) points += static_cast<int>(d.size());
+    double worstResidual = 0;
+    const Timing t = measure([&] {
+        for (const auto& d : data) {
+            auto fit = interpolateCurve(d);
+            worstResidual = std::max(worstResidual, fit ? fit->maxResidual : 1e300);
+        }
+    });
+    const double ms = t.medianSeconds * 1e3;
+    if (json) {
+        JsonWriter out;
+        out.beginObject().key("benchmark").value("fit").key("curves").value(34).key("points").value(points);
+        out.key("fit_34_curves_ms").value(ms).key("fit_34_curves_best_ms").value(t.bestSeconds * 1e3);
+        out.key("per_curve_us").value(ms * 1e3 / 34).key("max_residual").value(worstResidual);
+        machine(out);
+        out.endObject();
+        std::puts(out.str().c_str());
+    } else {
+        std::printf("fit: 34 curves, %d points: %.3f ms for all (median; best %.3f ms), %.1f us per curve, max residual %.2g\n",
+                    points, ms, t.bestSeconds * 1e3, ms * 1e3 / 34, worstResidual);
+    }
+    return 0;
+}
+
+}  // namespace
+
+int runBench(CommandArgs args) {
+    static constexpr const char* usage =
+        "usage: mimicface bench <cpu-eval|fit> [--json]\n\n"
+        "  cpu-eval  CPU grid evaluation of a rational bicubic surface, points per second\n"
+        "  fit       reverse computation of 34 curves, milliseconds\n";
+    if (args.empty()) {
+        std::fprintf(stderr, "mimicface bench: which benchmark?\n\n%s", usage);
+        return kExitUsage;
+    }
+    if (args[0] == "--help" || args[0] == "-h") {
+        std::fputs(usage, stdout);
+        return 0;
+    }
+    if (args[0] == "cpu-eval") return benchCpuEval(args.subspan(1));
+    if (args[0] == "fit") return benchFit(args.subspan(1));
+    std::fprintf(stderr, "mimicface bench: unknown benchmark '%s'\n\n%s", args[0].c_str(), usage);
+    return kExitUsage;
+}
+
+}  // namespace mf::cli

@@ -1,0 +1,17 @@
+#pragma once
+// The subcommands of the mimicface executable. Each takes its arguments (after the command name)
+// and returns the process exit code: 0 success, 1 failure, 2 usage error.
+
+#include <span>
+#include <string>
+
+namespace mf::cli {
+
+using CommandArgs = std::span<const std::string>;
+
+int runFitCurve(CommandArgs args);
+int runBench(CommandArgs args);
+int runDetect(CommandArgs args);
+int runDetectEval(CommandArgs args);
+
+}  // namespace mf::cli

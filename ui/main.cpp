@@ -1,0 +1,56 @@
+// mimicface: one executable, many subcommands (mimicface --help lists them).
+
+#include "ui/cli/args.h"
+#include "ui/commands.h"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Command {
+    const char* name;
+    const char* summary;
+    int (*run)(mf::cli::CommandArgs);
+};
+
+constexpr Command kCommands[] = {
+    {"fit-curve", "Fit a cubic NURBS curve through data points (reverse computation)", mf::cli::runFitCurve},
+    {"bench", "Run a benchmark and print its figures (cpu-eval, fit)", mf::cli::runBench},
+    {"detect", "Detect faces in a colour photo (skin colour + eye pair, chapter 4)", mf::cli::runDetect},
+    {"detect-eval", "Evaluate face detection on an annotated photo set, optionally against Haar", mf::cli::runDetectEval},
+};
+
+void printHelp(std::FILE* out) {
+    std::fputs("usage: mimicface <command> [arguments]\n\n"
+               "MimicFace: author and animate a generic 3D human face made of NURBS.\n\n"
+               "commands:\n",
+               out);
+    for (const Command& c : kCommands) std::fprintf(out, "  %-12s %s\n", c.name, c.summary);
+    std::fputs("\nmimicface <command> --help describes a command.\n", out);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty()) {
+        printHelp(stdout);
+        return 0;
+    }
+    const std::string& name = args.front();
+    if (name == "--help" || name == "-h" || name == "help") {
+        printHelp(stdout);
+        return 0;
+    }
+    if (name == "--version") {
+        std::puts("mimicface 0.1.0");
+        return 0;
+    }
+    for (const Command& c : kCommands)
+        if (name == c.name) return c.run(mf::cli::CommandArgs(args).subspan(1));
+    std::fprintf(stderr, "mimicface: unknown command '%s'\n\n", name.c_str());
+    printHelp(stderr);
+    return mf::cli::kExitUsage;
+}
