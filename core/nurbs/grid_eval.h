@@ -66,78 +66,127 @@ public:
     }
 
 private:
-    // Per parameter: index of the first non-zero basis function and the values and first
-    // derivatives of the degree + 1 non-zero ones, padded to 4.
+    // Per parameter t: the index of its first non-zero basis function, and the values and first
+    // derivatives of the degree + 1 non-zero ones, stored by basis index (values[l][t]) so that the
+    // inner loop reads them contiguously.
     struct BasisTable {
         std::vector<int> first;
-        std::vector<std::array<T, 4>> values, derivs;
+        std::array<std::vector<T>, 4> values, derivs;
     };
 
     static BasisTable tabulate(const std::vector<T>& knots, int degree, std::span<const T> params) {
         BasisTable table;
-        for (T t : params) {
-            const int span = findSpan<T>(knots, degree, t);
+        for (auto& v : table.values) v.assign(params.size(), T(0));
+        for (auto& v : table.derivs) v.assign(params.size(), T(0));
+        for (size_t t = 0; t < params.size(); ++t) {
+            const int span = findSpan<T>(knots, degree, params[t]);
             BasisDerivs<T> ders;
-            basisDerivatives<T>(knots, span, t, degree, 1, ders);
-            std::array<T, 4> value{}, deriv{};
-            for (int j = 0; j <= degree; ++j) {
-                value[static_cast<size_t>(j)] = ders[0][j];
-                deriv[static_cast<size_t>(j)] = ders[1][j];
+            basisDerivatives<T>(knots, span, params[t], degree, 1, ders);
+            for (int l = 0; l <= degree; ++l) {
+                table.values[static_cast<size_t>(l)][t] = ders[0][l];
+                table.derivs[static_cast<size_t>(l)][t] = ders[1][l];
             }
             table.first.push_back(span - degree);
-            table.values.push_back(value);
-            table.derivs.push_back(deriv);
         }
         return table;
     }
 
-    using RowKernel = void (SurfaceGridEvaluator::*)(int, int, Vec3<T>*, Vec3<T>*, Vec4<T>*) const;
+    // Per-thread working memory, allocated once per call.
+    struct Scratch {
+        explicit Scratch(size_t cols, size_t nv) : row(cols), rowDu(cols), out(6 * nv), degenerate(nv) {}
+        std::vector<Vec4<T>> row;    // the row curve R(v) = sum_k N_k(u) P_k(v) at the grid row's u
+        std::vector<Vec4<T>> rowDu;  // and its u-derivative
+        std::vector<T> out;          // one grid row of results, by component: px py pz nx ny nz
+        std::vector<unsigned char> degenerate;
+    };
 
+    using RowKernel = void (SurfaceGridEvaluator::*)(int, int, Vec3<T>*, Vec3<T>*, Scratch&) const;
+
+    // One grid row is evaluated run by run of grid columns that share a v-span: within a run the
+    // degree + 1 row-curve points are constants and each grid point is a short chain of
+    // multiply-adds over contiguous basis values, which the compiler vectorises across points.
     template <int PU, int PV, bool Normals>
-    void evaluateRows(int rowBegin, int rowEnd, Vec3<T>* positions, Vec3<T>* normals, Vec4<T>* scratch) const {
+    void evaluateRows(int rowBegin, int rowEnd, Vec3<T>* positions, Vec3<T>* normals, Scratch& scratch) const {
         const int cols = surface_.cols;
         const int nv = numV();
-        Vec4<T>* row = scratch;           // the row curve R(v) = sum_k N_k(u) P_k(v)
-        Vec4<T>* rowDu = scratch + cols;  // and its u-derivative
+        Vec4<T>* row = scratch.row.data();
+        Vec4<T>* rowDu = scratch.rowDu.data();
+        T* __restrict__ px = scratch.out.data();
+        T* __restrict__ py = px + nv;
+        T* __restrict__ pz = py + nv;
+        T* __restrict__ nx = pz + nv;
+        T* __restrict__ ny = nx + nv;
+        T* __restrict__ nz = ny + nv;
+        unsigned char* __restrict__ degenerate = scratch.degenerate.data();
+        constexpr T tolerance = T(64) * std::numeric_limits<T>::epsilon();  // as normalIsDegenerate
         for (int i = rowBegin; i < rowEnd; ++i) {
-            const Vec4<T>* net = surface_.controlPoints.data() + static_cast<size_t>(tableU_.first[i]) * cols;
-            const auto& nu = tableU_.values[static_cast<size_t>(i)];
-            const auto& du = tableU_.derivs[static_cast<size_t>(i)];
+            const Vec4<T>* net = surface_.controlPoints.data() + static_cast<size_t>(tableU_.first[static_cast<size_t>(i)]) * cols;
+            T nu[PU + 1], du[PU + 1];
+            for (int k = 0; k <= PU; ++k) {
+                nu[k] = tableU_.values[static_cast<size_t>(k)][static_cast<size_t>(i)];
+                du[k] = tableU_.derivs[static_cast<size_t>(k)][static_cast<size_t>(i)];
+            }
             for (int j = 0; j < cols; ++j) {
-                Vec4<T> r = nu[0] * net[j];
-                for (int k = 1; k <= PU; ++k) r += nu[k] * net[k * cols + j];
-                row[j] = r;
-                if constexpr (Normals) {
-                    Vec4<T> rd = du[0] * net[j];
-                    for (int k = 1; k <= PU; ++k) rd += du[k] * net[k * cols + j];
-                    rowDu[j] = rd;
+                Vec4<T> r = nu[0] * net[j], rd = du[0] * net[j];
+                for (int k = 1; k <= PU; ++k) {
+                    r += nu[k] * net[k * cols + j];
+                    rd += du[k] * net[k * cols + j];
                 }
+                row[j] = r;
+                rowDu[j] = rd;
+            }
+            for (int runBegin = 0; runBegin < nv;) {
+                const int first = tableV_.first[static_cast<size_t>(runBegin)];
+                int runEnd = runBegin + 1;
+                while (runEnd < nv && tableV_.first[static_cast<size_t>(runEnd)] == first) ++runEnd;
+                T rx[PV + 1], ry[PV + 1], rz[PV + 1], rw[PV + 1];  // R at the run's control points
+                T ux[PV + 1], uy[PV + 1], uz[PV + 1], uw[PV + 1];  // dR/du there
+                const T* n[PV + 1];
+                const T* d[PV + 1];
+                for (int l = 0; l <= PV; ++l) {
+                    const Vec4<T>& r = row[first + l];
+                    const Vec4<T>& rd = rowDu[first + l];
+                    rx[l] = r.x, ry[l] = r.y, rz[l] = r.z, rw[l] = r.w;
+                    ux[l] = rd.x, uy[l] = rd.y, uz[l] = rd.z, uw[l] = rd.w;
+                    n[l] = tableV_.values[static_cast<size_t>(l)].data();
+                    d[l] = tableV_.derivs[static_cast<size_t>(l)].data();
+                }
+                for (int t = runBegin; t < runEnd; ++t) {
+                    T sx = 0, sy = 0, sz = 0, sw = 0;
+                    for (int l = 0; l <= PV; ++l) {
+                        const T b = n[l][t];
+                        sx += b * rx[l], sy += b * ry[l], sz += b * rz[l], sw += b * rw[l];
+                    }
+                    const T invW = T(1) / sw;
+                    const T x = sx * invW, y = sy * invW, z = sz * invW;
+                    px[t] = x, py[t] = y, pz[t] = z;
+                    if constexpr (Normals) {
+                        // w dS/du and w dS/dv (the common factor 1/w does not change the direction).
+                        T ax = 0, ay = 0, az = 0, aw = 0, bx = 0, by = 0, bz = 0, bw = 0;
+                        for (int l = 0; l <= PV; ++l) {
+                            const T b = n[l][t], db = d[l][t];
+                            ax += b * ux[l], ay += b * uy[l], az += b * uz[l], aw += b * uw[l];
+                            bx += db * rx[l], by += db * ry[l], bz += db * rz[l], bw += db * rw[l];
+                        }
+                        ax -= aw * x, ay -= aw * y, az -= aw * z;
+                        bx -= bw * x, by -= bw * y, bz -= bw * z;
+                        const T cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
+                        const T length2 = cx * cx + cy * cy + cz * cz;
+                        const T scale2 = tolerance * tolerance * (ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz);
+                        degenerate[t] = !(length2 > scale2);
+                        const T invLength = T(1) / std::sqrt(length2);
+                        nx[t] = cx * invLength, ny[t] = cy * invLength, nz[t] = cz * invLength;
+                    }
+                }
+                runBegin = runEnd;
             }
             Vec3<T>* outP = positions + static_cast<size_t>(i) * nv;
-            Vec3<T>* outN = Normals ? normals + static_cast<size_t>(i) * nv : nullptr;
-            for (int jj = 0; jj < nv; ++jj) {
-                const Vec4<T>* r = row + tableV_.first[static_cast<size_t>(jj)];
-                const auto& n = tableV_.values[static_cast<size_t>(jj)];
-                Vec4<T> s = n[0] * r[0];
-                for (int l = 1; l <= PV; ++l) s += n[l] * r[l];
-                const Vec3<T> point = Vec3<T>(s) * (T(1) / s.w);
-                outP[jj] = point;
-                if constexpr (Normals) {
-                    const Vec4<T>* rd = rowDu + tableV_.first[static_cast<size_t>(jj)];
-                    const auto& d = tableV_.derivs[static_cast<size_t>(jj)];
-                    Vec4<T> su = n[0] * rd[0];
-                    Vec4<T> sv = d[0] * r[0];
-                    for (int l = 1; l <= PV; ++l) {
-                        su += n[l] * rd[l];
-                        sv += d[l] * r[l];
-                    }
-                    // w * dS/du and w * dS/dv: the common factor 1/w does not change the direction.
-                    const Vec3<T> tu = Vec3<T>(su) - su.w * point;
-                    const Vec3<T> tv = Vec3<T>(sv) - sv.w * point;
-                    const Vec3<T> cross = glm::cross(tu, tv);
-                    outN[jj] = normalIsDegenerate(cross, tu, tv) ? surfaceNormal(surface_, us_[static_cast<size_t>(i)], vs_[static_cast<size_t>(jj)])
-                                                                 : cross * (T(1) / std::sqrt(glm::dot(cross, cross)));
-                }
+            for (int t = 0; t < nv; ++t) outP[t] = Vec3<T>(px[t], py[t], pz[t]);
+            if constexpr (Normals) {
+                Vec3<T>* outN = normals + static_cast<size_t>(i) * nv;
+                for (int t = 0; t < nv; ++t)
+                    outN[t] = degenerate[t] ? surfaceNormal(surface_, us_[static_cast<size_t>(i)], vs_[static_cast<size_t>(t)])
+                                            : Vec3<T>(nx[t], ny[t], nz[t]);
             }
         }
     }
@@ -160,8 +209,8 @@ private:
         const int rows = numU();
         threads = std::clamp(threads, 1, std::max(1, rows));
         auto work = [&](int part) {
-            std::vector<Vec4<T>> scratch(2 * static_cast<size_t>(surface_.cols));
-            (this->*k)(rows * part / threads, rows * (part + 1) / threads, positions, normals, scratch.data());
+            Scratch scratch(static_cast<size_t>(surface_.cols), vs_.size());
+            (this->*k)(rows * part / threads, rows * (part + 1) / threads, positions, normals, scratch);
         };
         if (threads == 1) {
             work(0);

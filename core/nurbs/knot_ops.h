@@ -75,7 +75,7 @@ Result<Curve<T>> refineKnots(const Curve<T>& curve, std::span<const T> x) {
             if (alpha == T(0)) {
                 Qw[ind - 1] = Qw[ind];
             } else {
-                alpha /= Ubar[k + l] - U[i - l + 1];
+                alpha /= Ubar[k + l] - U[i - p + l];
                 Qw[ind - 1] = alpha * Qw[ind - 1] + (T(1) - alpha) * Qw[ind];
             }
         }

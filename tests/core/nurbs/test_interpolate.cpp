@@ -167,7 +167,8 @@ TEST_CASE("bad grids give errors", "[nurbs][interpolate]") {
     grid[1][2].z = 0;
     CHECK(interpolateSurface(grid, {Parameterisation::ChordLength, EndCondition::Tangents}).error().message.find("not tangents") !=
           std::string::npos);
-    CHECK(interpolateSurface(std::vector<std::vector<glm::dvec3>>{grid[0]}).error().message.find("at least 2 rows") == 0);
+    CHECK(interpolateSurface(std::vector<std::vector<glm::dvec3>>{grid[0]}).error().message ==
+          "a surface needs at least 2 rows of points, got 1");
     std::vector<std::vector<glm::dvec3>> columnsCoincide = {{{0, 0, 0}, {0, 0, 0}, {1, 0, 0}}, {{0, 1, 0}, {0, 1, 0}, {1, 1, 0}}};
     CHECK(interpolateSurface(columnsCoincide).error().message.find("grid columns 0 and 1 get the same parameter") == 0);
 }
