@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstring>
 #include <thread>
 #include <vector>
 
@@ -37,6 +38,7 @@ public:
         e.vs_.assign(vs.begin(), vs.end());
         e.tableU_ = tabulate(surface.knotsU, surface.degreeU, us);
         e.tableV_ = tabulate(surface.knotsV, surface.degreeV, vs);
+        e.runsV_ = findRuns(e.tableV_.first);
         return e;
     }
 
@@ -76,8 +78,9 @@ private:
 
     static BasisTable tabulate(const std::vector<T>& knots, int degree, std::span<const T> params) {
         BasisTable table;
-        for (auto& v : table.values) v.assign(params.size(), T(0));
-        for (auto& v : table.derivs) v.assign(params.size(), T(0));
+        // Padded by a pack so that the evaluation may read whole packs past the last parameter.
+        for (auto& v : table.values) v.assign(params.size() + kLanes, T(0));
+        for (auto& v : table.derivs) v.assign(params.size() + kLanes, T(0));
         for (size_t t = 0; t < params.size(); ++t) {
             const int span = findSpan<T>(knots, degree, params[t]);
             BasisDerivs<T> ders;
@@ -93,32 +96,46 @@ private:
 
     // Per-thread working memory, allocated once per call.
     struct Scratch {
-        explicit Scratch(size_t cols, size_t nv) : row(cols), rowDu(cols), out(6 * nv), degenerate(nv) {}
+        Scratch(size_t cols, size_t nv) : row(cols), rowDu(cols), stride(nv + kLanes), out(7 * stride) {}
         std::vector<Vec4<T>> row;    // the row curve R(v) = sum_k N_k(u) P_k(v) at the grid row's u
         std::vector<Vec4<T>> rowDu;  // and its u-derivative
-        std::vector<T> out;          // one grid row of results, by component: px py pz nx ny nz
-        std::vector<unsigned char> degenerate;
+        size_t stride;               // one grid row of results plus a pack of padding
+        std::vector<T> out;          // by component: px py pz nx ny nz degenerate
     };
 
     using RowKernel = void (SurfaceGridEvaluator::*)(int, int, Vec3<T>*, Vec3<T>*, Scratch&) const;
 
+    // Packs of lanes (4 floats or 2 doubles) in GCC/Clang vector extensions: the inner loop works
+    // on a pack of grid points at once with the same instructions scalar code would use.
+    static constexpr int kLanes = static_cast<int>(16 / sizeof(T));
+    typedef T Pack __attribute__((vector_size(16)));
+
+    static Pack load(const T* p) {
+        Pack v;
+        std::memcpy(&v, p, sizeof v);
+        return v;
+    }
+    static void store(T* p, const Pack& v) { std::memcpy(p, &v, sizeof v); }
+
     // One grid row is evaluated run by run of grid columns that share a v-span: within a run the
-    // degree + 1 row-curve points are constants and each grid point is a short chain of
-    // multiply-adds over contiguous basis values, which the compiler vectorises across points.
+    // degree + 1 row-curve points are constants and a pack of grid points costs a few multiply-adds
+    // over contiguous basis values. Packs may run past a run's end (tables and scratch are padded);
+    // the next run overwrites those lanes.
     template <int PU, int PV, bool Normals>
     void evaluateRows(int rowBegin, int rowEnd, Vec3<T>* positions, Vec3<T>* normals, Scratch& scratch) const {
         const int cols = surface_.cols;
         const int nv = numV();
+        const size_t stride = scratch.stride;
         Vec4<T>* row = scratch.row.data();
         Vec4<T>* rowDu = scratch.rowDu.data();
-        T* __restrict__ px = scratch.out.data();
-        T* __restrict__ py = px + nv;
-        T* __restrict__ pz = py + nv;
-        T* __restrict__ nx = pz + nv;
-        T* __restrict__ ny = nx + nv;
-        T* __restrict__ nz = ny + nv;
-        unsigned char* __restrict__ degenerate = scratch.degenerate.data();
-        constexpr T tolerance = T(64) * std::numeric_limits<T>::epsilon();  // as normalIsDegenerate
+        T* px = scratch.out.data();
+        T* py = px + stride;
+        T* pz = py + stride;
+        T* nx = pz + stride;
+        T* ny = nx + stride;
+        T* nz = ny + stride;
+        T* bad = nz + stride;  // non-zero where the normal is degenerate
+        constexpr T tolerance2 = T(64 * 64) * std::numeric_limits<T>::epsilon() * std::numeric_limits<T>::epsilon();
         for (int i = rowBegin; i < rowEnd; ++i) {
             const Vec4<T>* net = surface_.controlPoints.data() + static_cast<size_t>(tableU_.first[static_cast<size_t>(i)]) * cols;
             T nu[PU + 1], du[PU + 1];
@@ -133,60 +150,56 @@ private:
                     rd += du[k] * net[k * cols + j];
                 }
                 row[j] = r;
-                rowDu[j] = rd;
+                if constexpr (Normals) rowDu[j] = rd;
             }
-            for (int runBegin = 0; runBegin < nv;) {
-                const int first = tableV_.first[static_cast<size_t>(runBegin)];
-                int runEnd = runBegin + 1;
-                while (runEnd < nv && tableV_.first[static_cast<size_t>(runEnd)] == first) ++runEnd;
-                T rx[PV + 1], ry[PV + 1], rz[PV + 1], rw[PV + 1];  // R at the run's control points
-                T ux[PV + 1], uy[PV + 1], uz[PV + 1], uw[PV + 1];  // dR/du there
-                const T* n[PV + 1];
-                const T* d[PV + 1];
-                for (int l = 0; l <= PV; ++l) {
-                    const Vec4<T>& r = row[first + l];
-                    const Vec4<T>& rd = rowDu[first + l];
-                    rx[l] = r.x, ry[l] = r.y, rz[l] = r.z, rw[l] = r.w;
-                    ux[l] = rd.x, uy[l] = rd.y, uz[l] = rd.z, uw[l] = rd.w;
-                    n[l] = tableV_.values[static_cast<size_t>(l)].data();
-                    d[l] = tableV_.derivs[static_cast<size_t>(l)].data();
-                }
-                for (int t = runBegin; t < runEnd; ++t) {
-                    T sx = 0, sy = 0, sz = 0, sw = 0;
-                    for (int l = 0; l <= PV; ++l) {
-                        const T b = n[l][t];
-                        sx += b * rx[l], sy += b * ry[l], sz += b * rz[l], sw += b * rw[l];
+            for (const Run& run : runsV_) {
+                // R and dR/du at the run's control points, each component broadcast to a pack.
+                Pack r[PV + 1][4], ru[PV + 1][4];
+                for (int l = 0; l <= PV; ++l)
+                    for (int c = 0; c < 4; ++c) {
+                        r[l][c] = Pack{} + row[run.first + l][c];
+                        if constexpr (Normals) ru[l][c] = Pack{} + rowDu[run.first + l][c];
                     }
-                    const T invW = T(1) / sw;
-                    const T x = sx * invW, y = sy * invW, z = sz * invW;
-                    px[t] = x, py[t] = y, pz[t] = z;
+                for (int t = run.begin; t < run.end; t += kLanes) {
+                    Pack n[PV + 1];
+                    for (int l = 0; l <= PV; ++l) n[l] = load(tableV_.values[static_cast<size_t>(l)].data() + t);
+                    Pack sx = n[0] * r[0][0], sy = n[0] * r[0][1], sz = n[0] * r[0][2], sw = n[0] * r[0][3];
+                    for (int l = 1; l <= PV; ++l) {
+                        sx += n[l] * r[l][0], sy += n[l] * r[l][1], sz += n[l] * r[l][2], sw += n[l] * r[l][3];
+                    }
+                    const Pack invW = T(1) / sw;
+                    const Pack x = sx * invW, y = sy * invW, z = sz * invW;
+                    store(px + t, x), store(py + t, y), store(pz + t, z);
                     if constexpr (Normals) {
                         // w dS/du and w dS/dv (the common factor 1/w does not change the direction).
-                        T ax = 0, ay = 0, az = 0, aw = 0, bx = 0, by = 0, bz = 0, bw = 0;
-                        for (int l = 0; l <= PV; ++l) {
-                            const T b = n[l][t], db = d[l][t];
-                            ax += b * ux[l], ay += b * uy[l], az += b * uz[l], aw += b * uw[l];
-                            bx += db * rx[l], by += db * ry[l], bz += db * rz[l], bw += db * rw[l];
+                        Pack d[PV + 1];
+                        for (int l = 0; l <= PV; ++l) d[l] = load(tableV_.derivs[static_cast<size_t>(l)].data() + t);
+                        Pack ax = n[0] * ru[0][0], ay = n[0] * ru[0][1], az = n[0] * ru[0][2], aw = n[0] * ru[0][3];
+                        Pack bx = d[0] * r[0][0], by = d[0] * r[0][1], bz = d[0] * r[0][2], bw = d[0] * r[0][3];
+                        for (int l = 1; l <= PV; ++l) {
+                            ax += n[l] * ru[l][0], ay += n[l] * ru[l][1], az += n[l] * ru[l][2], aw += n[l] * ru[l][3];
+                            bx += d[l] * r[l][0], by += d[l] * r[l][1], bz += d[l] * r[l][2], bw += d[l] * r[l][3];
                         }
                         ax -= aw * x, ay -= aw * y, az -= aw * z;
                         bx -= bw * x, by -= bw * y, bz -= bw * z;
-                        const T cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
-                        const T length2 = cx * cx + cy * cy + cz * cz;
-                        const T scale2 = tolerance * tolerance * (ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz);
-                        degenerate[t] = !(length2 > scale2);
-                        const T invLength = T(1) / std::sqrt(length2);
-                        nx[t] = cx * invLength, ny[t] = cy * invLength, nz[t] = cz * invLength;
+                        const Pack cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
+                        const Pack length2 = cx * cx + cy * cy + cz * cz;
+                        const Pack scale2 = tolerance2 * (ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz);
+                        Pack invLength = {};
+                        for (int k = 0; k < kLanes; ++k) invLength[k] = T(1) / std::sqrt(length2[k]);
+                        store(nx + t, cx * invLength), store(ny + t, cy * invLength), store(nz + t, cz * invLength);
+                        const Pack zero = {}, one = zero + T(1);
+                        store(bad + t, length2 > scale2 ? zero : one);
                     }
                 }
-                runBegin = runEnd;
             }
             Vec3<T>* outP = positions + static_cast<size_t>(i) * nv;
             for (int t = 0; t < nv; ++t) outP[t] = Vec3<T>(px[t], py[t], pz[t]);
             if constexpr (Normals) {
                 Vec3<T>* outN = normals + static_cast<size_t>(i) * nv;
                 for (int t = 0; t < nv; ++t)
-                    outN[t] = degenerate[t] ? surfaceNormal(surface_, us_[static_cast<size_t>(i)], vs_[static_cast<size_t>(t)])
-                                            : Vec3<T>(nx[t], ny[t], nz[t]);
+                    outN[t] = bad[t] != T(0) ? surfaceNormal(surface_, us_[static_cast<size_t>(i)], vs_[static_cast<size_t>(t)])
+                                             : Vec3<T>(nx[t], ny[t], nz[t]);
             }
         }
     }
@@ -221,9 +234,26 @@ private:
         work(0);
     }
 
+    // Consecutive grid columns [begin, end) whose v-span starts at control column `first`.
+    struct Run {
+        int begin, end, first;
+    };
+
+    static std::vector<Run> findRuns(const std::vector<int>& first) {
+        std::vector<Run> runs;
+        for (int t = 0; t < static_cast<int>(first.size()); ++t) {
+            if (runs.empty() || runs.back().first != first[static_cast<size_t>(t)])
+                runs.push_back({t, t + 1, first[static_cast<size_t>(t)]});
+            else
+                runs.back().end = t + 1;
+        }
+        return runs;
+    }
+
     Surface<T> surface_;
     std::vector<T> us_, vs_;
     BasisTable tableU_, tableV_;
+    std::vector<Run> runsV_;
 };
 
 }  // namespace mf
