@@ -1,12 +1,16 @@
 # ui: the program. For now the CLI subcommands; the editor window joins later.
+
+# Argument parsing and JSON output, shared by every subcommand (and unit-tested on their own).
+add_library(mimicface_cli STATIC cli/args.cpp cli/json.cpp)
+target_include_directories(mimicface_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mimicface_cli PUBLIC glm::glm)
+
 add_executable(mimicface
   main.cpp
-  cli/args.cpp
-  cli/json.cpp
   cmd_fit_curve.cpp
   cmd_bench.cpp
 )
-target_link_libraries(mimicface PRIVATE mimicface_core)
+target_link_libraries(mimicface PRIVATE mimicface_core mimicface_cli)
 
 # Face detection subcommands (core/detect, issue 6).
 target_sources(mimicface PRIVATE cmd_detect.cpp)

@@ -51,7 +51,13 @@ std::string cpuName() {
 }
 
 void machine(JsonWriter& json) {
-    json.key("machine").beginObject().key("cpu").value(cpuName()).key("hardware_threads").value(static_cast<int>(std::thread::hardware_concurrency())).endObject();
+    json.key("machine")
+        .beginObject()
+        .key("cpu")
+        .value(cpuName())
+        .key("hardware_threads")
+        .value(static_cast<int>(std::thread::hardware_concurrency()))
+        .endObject();
 }
 
 // The benchmark surface: 8 x 8 control points, clamped uniform knots
@@ -133,21 +139,39 @@ int benchCpuEval(CommandArgs args) {
     if (json) {
         JsonWriter out;
         out.beginObject().key("benchmark").value("cpu-eval").key("grid").value(grid).key("threads").value(threads);
-        out.key("positions_float_pts_per_s").value(f.positions).key("positions_normals_float_pts_per_s").value(f.positionsNormals);
-        out.key("positions_double_pts_per_s").value(d.positions).key("positions_normals_double_pts_per_s").value(d.positionsNormals);
+        out.key("positions_float_pts_per_s")
+            .value(f.positions)
+            .key("positions_normals_float_pts_per_s")
+            .value(f.positionsNormals);
+        out.key("positions_double_pts_per_s")
+            .value(d.positions)
+            .key("positions_normals_double_pts_per_s")
+            .value(d.positionsNormals);
         out.key("best_run").beginObject().key("positions_float_pts_per_s").value(f.positionsBest);
-        out.key("positions_normals_float_pts_per_s").value(f.positionsNormalsBest).key("positions_double_pts_per_s").value(d.positionsBest);
+        out.key("positions_normals_float_pts_per_s")
+            .value(f.positionsNormalsBest)
+            .key("positions_double_pts_per_s")
+            .value(d.positionsBest);
         out.key("positions_normals_double_pts_per_s").value(d.positionsNormalsBest).endObject();
-        out.key("prepare_ms").beginObject().key("float").value(f.prepareMs).key("double").value(d.prepareMs).endObject();
+        out.key("prepare_ms")
+            .beginObject()
+            .key("float")
+            .value(f.prepareMs)
+            .key("double")
+            .value(d.prepareMs)
+            .endObject();
         machine(out);
         out.endObject();
         std::puts(out.str().c_str());
     } else {
-        std::printf("cpu-eval: %d x %d grid, rational bicubic 8 x 8, %d thread(s), median run (best run)\n", grid, grid, threads);
+        std::printf("cpu-eval: %d x %d grid, rational bicubic 8 x 8, %d thread(s), median run (best run)\n", grid, grid,
+                    threads);
         std::printf("  positions          float  %7.1f M points/s (%.1f)\n", f.positions / 1e6, f.positionsBest / 1e6);
-        std::printf("  positions+normals  float  %7.1f M points/s (%.1f)\n", f.positionsNormals / 1e6, f.positionsNormalsBest / 1e6);
+        std::printf("  positions+normals  float  %7.1f M points/s (%.1f)\n", f.positionsNormals / 1e6,
+                    f.positionsNormalsBest / 1e6);
         std::printf("  positions          double %7.1f M points/s (%.1f)\n", d.positions / 1e6, d.positionsBest / 1e6);
-        std::printf("  positions+normals  double %7.1f M points/s (%.1f)\n", d.positionsNormals / 1e6, d.positionsNormalsBest / 1e6);
+        std::printf("  positions+normals  double %7.1f M points/s (%.1f)\n", d.positionsNormals / 1e6,
+                    d.positionsNormalsBest / 1e6);
         std::printf("  machine: %s\n", cpuName().c_str());
     }
     return 0;
@@ -164,7 +188,8 @@ std::vector<std::vector<glm::dvec3>> benchmarkCurveData() {
         std::vector<glm::dvec3> points;
         for (int k = 0; k < count; ++k) {
             const double a = 2.5 * k / (count - 1);
-            points.emplace_back(r * std::cos(a) + jitter(rng), r * std::sin(a) + jitter(rng), 0.3 * c + a + jitter(rng));
+            points.emplace_back(r * std::cos(a) + jitter(rng), r * std::sin(a) + jitter(rng),
+                                0.3 * c + a + jitter(rng));
         }
         curves.push_back(std::move(points));
     }
@@ -198,8 +223,9 @@ int benchFit(CommandArgs args) {
         out.endObject();
         std::puts(out.str().c_str());
     } else {
-        std::printf("fit: 34 curves, %d points: %.3f ms for all (median; best %.3f ms), %.1f us per curve, max residual %.2g\n",
-                    points, ms, t.bestSeconds * 1e3, ms * 1e3 / 34, worstResidual);
+        std::printf(
+            "fit: 34 curves, %d points: %.3f ms for all (median; best %.3f ms), %.1f us per curve, max residual %.2g\n",
+            points, ms, t.bestSeconds * 1e3, ms * 1e3 / 34, worstResidual);
     }
     return 0;
 }

@@ -66,7 +66,8 @@ int runFitCurve(CommandArgs args) {
         options.end = *parseEndCondition(parseChoice(end, "--end", ends));
         const bool tangents = options.end == EndCondition::Tangents;
         if (tangents != parser.given("t0") || tangents != parser.given("t1"))
-            throw UsageError(tangents ? "--end tangents needs both --t0 and --t1" : "--t0 and --t1 need --end tangents");
+            throw UsageError(tangents ? "--end tangents needs both --t0 and --t1"
+                                      : "--t0 and --t1 need --end tangents");
         if (tangents) {
             options.startDerivative = parseVec3(t0, "--t0");
             options.endDerivative = parseVec3(t1, "--t1");
@@ -89,7 +90,8 @@ int runFitCurve(CommandArgs args) {
     }
     if (!zcmPath.empty()) {
         const CurveFeatureRecord record{0, "fitted curve", fit->curve};
-        if (Status s = writeZcm(zcmPath, std::span(&record, 1), 1, "MimicFace curve fitted through " + pointsPath); !s) {
+        if (Status s = writeZcm(zcmPath, std::span(&record, 1), 1, "MimicFace curve fitted through " + pointsPath);
+            !s) {
             std::fprintf(stderr, "mimicface fit-curve: %s\n", s.message().c_str());
             return 1;
         }

@@ -1,5 +1,6 @@
 #include "core/io/atomic_file.h"
 
+#include <unistd.h>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -7,7 +8,6 @@
 #include <fstream>
 #include <sstream>
 #include <system_error>
-#include <unistd.h>
 
 namespace mf {
 
@@ -17,7 +17,8 @@ Result<std::string> readTextFile(const std::string& path, std::uintmax_t maxByte
     const std::uintmax_t size = std::filesystem::file_size(path, ec);
     if (ec) return Error{path + ": " + ec.message()};
     if (size > maxBytes)
-        return Error{path + ": file is " + std::to_string(size) + " bytes, over the limit of " + std::to_string(maxBytes)};
+        return Error{path + ": file is " + std::to_string(size) + " bytes, over the limit of " +
+                     std::to_string(maxBytes)};
     std::ifstream in(path, std::ios::binary);
     if (!in) return Error{path + ": cannot open: " + std::strerror(errno)};
     std::ostringstream text;

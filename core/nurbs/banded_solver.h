@@ -20,7 +20,11 @@ template <class T>
 class BandedMatrix {
 public:
     BandedMatrix(int n, int kl, int ku)
-        : n_(n), kl_(kl), ku_(ku), width_(2 * kl + ku + 1), band_(static_cast<size_t>(n) * static_cast<size_t>(width_), T(0)),
+        : n_(n),
+          kl_(kl),
+          ku_(ku),
+          width_(2 * kl + ku + 1),
+          band_(static_cast<size_t>(n) * static_cast<size_t>(width_), T(0)),
           pivots_(static_cast<size_t>(n)) {}
 
     int size() const { return n_; }

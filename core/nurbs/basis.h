@@ -7,7 +7,7 @@
 namespace mf {
 #include "core/nurbs/shared_basis.h"
 
-inline constexpr int kMaxOrder = MF_MAX_ORDER;       // largest supported degree + 1
+inline constexpr int kMaxOrder = MF_MAX_ORDER;  // largest supported degree + 1
 inline constexpr int kMaxDegree = MF_MAX_ORDER - 1;
 inline constexpr int kMaxDerivative = MF_MAX_DERIV;  // highest derivative the evaluators return
 

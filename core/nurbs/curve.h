@@ -14,7 +14,7 @@ namespace mf {
 template <class T>
 struct Curve {
     int degree = 3;
-    std::vector<T> knots;              // numControlPoints() + degree + 1 values
+    std::vector<T> knots;                // numControlPoints() + degree + 1 values
     std::vector<Vec4<T>> controlPoints;  // homogeneous (w*x, w*y, w*z, w)
 
     int numControlPoints() const { return static_cast<int>(controlPoints.size()); }

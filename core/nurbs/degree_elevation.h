@@ -26,8 +26,8 @@ Result<Curve<T>> elevateDegree(const Curve<T>& curve, int newDegree) {
     if (Status s = validateCurve(curve); !s) return s.error();
     const int p = curve.degree;
     if (newDegree < p || newDegree > kMaxDegree)
-        return Error{"cannot elevate degree " + std::to_string(p) + " to " + std::to_string(newDegree) + " (allowed: " +
-                     std::to_string(p) + " to " + std::to_string(kMaxDegree) + ")"};
+        return Error{"cannot elevate degree " + std::to_string(p) + " to " + std::to_string(newDegree) +
+                     " (allowed: " + std::to_string(p) + " to " + std::to_string(kMaxDegree) + ")"};
     if (newDegree == p) return curve;
     if (!isClamped<T>(curve.knots, p)) return Error{"degree elevation needs a clamped knot vector"};
 
@@ -36,7 +36,8 @@ Result<Curve<T>> elevateDegree(const Curve<T>& curve, int newDegree) {
     out.degree = newDegree;
     for (size_t i = 0; i < curve.knots.size(); ++i) {
         out.knots.push_back(curve.knots[i]);
-        if (i + 1 == curve.knots.size() || curve.knots[i + 1] != curve.knots[i]) out.knots.insert(out.knots.end(), static_cast<size_t>(t), curve.knots[i]);
+        if (i + 1 == curve.knots.size() || curve.knots[i + 1] != curve.knots[i])
+            out.knots.insert(out.knots.end(), static_cast<size_t>(t), curve.knots[i]);
     }
     const int count = static_cast<int>(out.knots.size()) - newDegree - 1;
     out.controlPoints.resize(static_cast<size_t>(count));

@@ -23,7 +23,8 @@ template <class T>
 class SurfaceGridEvaluator {
 public:
     // Grid parameters need not be sorted; each must be finite (values outside the domain clamp).
-    static Result<SurfaceGridEvaluator> create(const Surface<T>& surface, std::span<const T> us, std::span<const T> vs) {
+    static Result<SurfaceGridEvaluator> create(const Surface<T>& surface, std::span<const T> us,
+                                               std::span<const T> vs) {
         if (Status s = validateSurface(surface); !s) return s.error();
         if (surface.degreeU > 3 || surface.degreeV > 3)
             return Error{"the grid evaluator supports degrees 1 to 3, not " + std::to_string(surface.degreeU) + " x " +
@@ -137,7 +138,8 @@ private:
         T* bad = nz + stride;  // non-zero where the normal is degenerate
         constexpr T tolerance2 = T(64 * 64) * std::numeric_limits<T>::epsilon() * std::numeric_limits<T>::epsilon();
         for (int i = rowBegin; i < rowEnd; ++i) {
-            const Vec4<T>* net = surface_.controlPoints.data() + static_cast<size_t>(tableU_.first[static_cast<size_t>(i)]) * cols;
+            const Vec4<T>* net =
+                surface_.controlPoints.data() + static_cast<size_t>(tableU_.first[static_cast<size_t>(i)]) * cols;
             T nu[PU + 1], du[PU + 1];
             for (int k = 0; k <= PU; ++k) {
                 nu[k] = tableU_.values[static_cast<size_t>(k)][static_cast<size_t>(i)];
@@ -198,15 +200,17 @@ private:
             if constexpr (Normals) {
                 Vec3<T>* outN = normals + static_cast<size_t>(i) * nv;
                 for (int t = 0; t < nv; ++t)
-                    outN[t] = bad[t] != T(0) ? surfaceNormal(surface_, us_[static_cast<size_t>(i)], vs_[static_cast<size_t>(t)])
-                                             : Vec3<T>(nx[t], ny[t], nz[t]);
+                    outN[t] = bad[t] != T(0)
+                                  ? surfaceNormal(surface_, us_[static_cast<size_t>(i)], vs_[static_cast<size_t>(t)])
+                                  : Vec3<T>(nx[t], ny[t], nz[t]);
             }
         }
     }
 
     template <int PU, int PV>
     static RowKernel kernel(bool normals) {
-        return normals ? &SurfaceGridEvaluator::evaluateRows<PU, PV, true> : &SurfaceGridEvaluator::evaluateRows<PU, PV, false>;
+        return normals ? &SurfaceGridEvaluator::evaluateRows<PU, PV, true>
+                       : &SurfaceGridEvaluator::evaluateRows<PU, PV, false>;
     }
 
     template <int PU>

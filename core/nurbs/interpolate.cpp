@@ -10,7 +10,9 @@ namespace {
 
 constexpr int kDegree = 3;
 
-std::string pointName(size_t i) { return "point " + std::to_string(i); }
+std::string pointName(size_t i) {
+    return "point " + std::to_string(i);
+}
 
 // Parameters in [0, 1] from the segment lengths raised to `power` (0 uniform, 1 chord, 1/2
 // centripetal). Returns false when the points span no length at all.
@@ -184,8 +186,8 @@ Result<SurfaceFit> interpolateSurface(std::span<const std::vector<glm::dvec3>> g
     if (grid.size() < 2) return Error{"a surface needs at least 2 rows of points, got " + std::to_string(grid.size())};
     for (size_t i = 0; i < grid.size(); ++i) {
         if (grid[i].size() != grid[0].size())
-            return Error{"grid row " + std::to_string(i) + " has " + std::to_string(grid[i].size()) + " points, row 0 has " +
-                         std::to_string(grid[0].size())};
+            return Error{"grid row " + std::to_string(i) + " has " + std::to_string(grid[i].size()) +
+                         " points, row 0 has " + std::to_string(grid[0].size())};
         if (Status s = checkFinite(grid[i], "grid row " + std::to_string(i) + " point"); !s) return s.error();
     }
     if (grid[0].size() < 2) return Error{"grid rows need at least 2 points, got " + std::to_string(grid[0].size())};

@@ -56,7 +56,8 @@ struct SurfaceFit {
     double maxResidual = 0;
 };
 
-Result<SurfaceFit> interpolateSurface(std::span<const std::vector<glm::dvec3>> grid, const CurveFitOptions& options = {});
+Result<SurfaceFit> interpolateSurface(std::span<const std::vector<glm::dvec3>> grid,
+                                      const CurveFitOptions& options = {});
 
 // Names used on the command line: uniform|chord|centripetal and thesis|bessel|natural|tangents.
 Result<Parameterisation> parseParameterisation(std::string_view name);

@@ -27,8 +27,8 @@ Status validateKnotsToInsert(std::span<const T> knots, int degree, std::span<con
         if (i == 0 || x[i] != x[i - 1]) {
             const int total = knotMultiplicity(knots, x[i]) + knotMultiplicity(x, x[i]);
             if (total > degree)
-                return Error{"inserting " + formatNumber(x[i]) + " would make its multiplicity " + std::to_string(total) +
-                             ", more than the degree " + std::to_string(degree)};
+                return Error{"inserting " + formatNumber(x[i]) + " would make its multiplicity " +
+                             std::to_string(total) + ", more than the degree " + std::to_string(degree)};
         }
     }
     return {};
@@ -90,7 +90,8 @@ template <class T>
 Result<Curve<T>> insertKnot(const Curve<T>& curve, T u, int times = 1) {
     if (times < 1) return Error{"a knot must be inserted at least once, not " + std::to_string(times) + " times"};
     if (times > curve.degree)
-        return Error{"inserting a knot " + std::to_string(times) + " times exceeds the degree " + std::to_string(curve.degree)};
+        return Error{"inserting a knot " + std::to_string(times) + " times exceeds the degree " +
+                     std::to_string(curve.degree)};
     const std::vector<T> x(static_cast<size_t>(times), u);
     return refineKnots<T>(curve, x);
 }
@@ -117,10 +118,12 @@ Result<std::pair<Curve<T>, Curve<T>>> splitCurve(const Curve<T>& curve, T u) {
     left.degree = right.degree = p;
     left.knots.assign(full.knots.begin(), full.knots.begin() + static_cast<std::ptrdiff_t>(first + p));
     left.knots.push_back(u);
-    left.controlPoints.assign(full.controlPoints.begin(), full.controlPoints.begin() + static_cast<std::ptrdiff_t>(first));
+    left.controlPoints.assign(full.controlPoints.begin(),
+                              full.controlPoints.begin() + static_cast<std::ptrdiff_t>(first));
     right.knots.push_back(u);
     right.knots.insert(right.knots.end(), full.knots.begin() + static_cast<std::ptrdiff_t>(first), full.knots.end());
-    right.controlPoints.assign(full.controlPoints.begin() + static_cast<std::ptrdiff_t>(first - 1), full.controlPoints.end());
+    right.controlPoints.assign(full.controlPoints.begin() + static_cast<std::ptrdiff_t>(first - 1),
+                               full.controlPoints.end());
     return std::pair{std::move(left), std::move(right)};
 }
 

@@ -21,7 +21,8 @@ namespace mf {
 template <class T>
 Status validateKnots(std::span<const T> knots, int degree, int numControlPoints) {
     if (degree < 1 || degree > kMaxDegree)
-        return Error{"degree " + std::to_string(degree) + " is not supported (1 to " + std::to_string(kMaxDegree) + ")"};
+        return Error{"degree " + std::to_string(degree) + " is not supported (1 to " + std::to_string(kMaxDegree) +
+                     ")"};
     if (numControlPoints < degree + 1)
         return Error{std::to_string(numControlPoints) + " control points are too few for degree " +
                      std::to_string(degree) + " (at least " + std::to_string(degree + 1) + ")"};
@@ -39,8 +40,9 @@ Status validateKnots(std::span<const T> knots, int degree, int numControlPoints)
     const T start = knots[degree];
     const T end = knots[numControlPoints];
     if (!(start < end))
-        return Error{"the parameter domain [knot " + std::to_string(degree) + ", knot " + std::to_string(numControlPoints) +
-                     "] = [" + formatNumber(start) + ", " + formatNumber(end) + "] is empty"};
+        return Error{"the parameter domain [knot " + std::to_string(degree) + ", knot " +
+                     std::to_string(numControlPoints) + "] = [" + formatNumber(start) + ", " + formatNumber(end) +
+                     "] is empty"};
     for (size_t i = 0; i < knots.size();) {
         size_t j = i;
         while (j < knots.size() && knots[j] == knots[i]) ++j;

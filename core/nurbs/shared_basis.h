@@ -14,6 +14,9 @@
 #ifndef MF_SHARED_BASIS_H
 #define MF_SHARED_BASIS_H
 
+// The C++/GLSL dialect switch (kept as written):
+// clang-format off
+
 #ifdef __cplusplus
 #define MF_FN template <class Real> inline
 #define MF_OUT_ARRAY(type, name, n) type (&name)[n]
@@ -40,6 +43,7 @@
 #ifndef MF_MAX_DERIV
 #define MF_MAX_DERIV 2
 #endif
+// clang-format on
 
 // The NURBS Book A2.1, exact at both ends of the range: returns the span s in [p, n] with
 // U[s] <= u < U[s + 1]. For u at (or beyond) the end of the domain it returns the last non-empty

@@ -25,10 +25,10 @@ template <class T>
 struct Surface {
     int degreeU = 3;
     int degreeV = 3;
-    std::vector<T> knotsU;  // rows + degreeU + 1 values
-    std::vector<T> knotsV;  // cols + degreeV + 1 values
-    int rows = 0;           // control points along u
-    int cols = 0;           // control points along v
+    std::vector<T> knotsU;               // rows + degreeU + 1 values
+    std::vector<T> knotsV;               // cols + degreeV + 1 values
+    int rows = 0;                        // control points along u
+    int cols = 0;                        // control points along v
     std::vector<Vec4<T>> controlPoints;  // homogeneous, row-major
 
     Vec4<T>& at(int i, int j) { return controlPoints[static_cast<size_t>(i) * cols + j]; }
@@ -42,8 +42,8 @@ struct Surface {
 template <class T>
 Status validateSurface(const Surface<T>& s) {
     if (s.rows < 1 || s.cols < 1 || s.controlPoints.size() != static_cast<size_t>(s.rows) * static_cast<size_t>(s.cols))
-        return Error{"the control net holds " + std::to_string(s.controlPoints.size()) + " points, not rows x cols = " +
-                     std::to_string(s.rows) + " x " + std::to_string(s.cols)};
+        return Error{"the control net holds " + std::to_string(s.controlPoints.size()) +
+                     " points, not rows x cols = " + std::to_string(s.rows) + " x " + std::to_string(s.cols)};
     if (Status k = validateKnots<T>(s.knotsU, s.degreeU, s.rows); !k) return Error{"u knots: " + k.message()};
     if (Status k = validateKnots<T>(s.knotsV, s.degreeV, s.cols); !k) return Error{"v knots: " + k.message()};
     const int cols = s.cols;

@@ -11,8 +11,8 @@ namespace mf::test {
 
 // Clamped knots over [start, end] with `count` control points; interior knots random, some
 // repeated (multiplicity up to the degree) when allowRepeats.
-inline std::vector<double> randomClampedKnots(std::mt19937& rng, int count, int degree, double start = 0, double end = 1,
-                                              bool allowRepeats = true) {
+inline std::vector<double> randomClampedKnots(std::mt19937& rng, int count, int degree, double start = 0,
+                                              double end = 1, bool allowRepeats = true) {
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     std::vector<double> interior;
     while (static_cast<int>(interior.size()) < count - degree - 1) {
@@ -43,7 +43,8 @@ inline Curve<double> randomCurve(std::mt19937& rng, int degree, int count, bool 
     return c;
 }
 
-inline Surface<double> randomSurface(std::mt19937& rng, int degreeU, int degreeV, int rows, int cols, bool rational = true) {
+inline Surface<double> randomSurface(std::mt19937& rng, int degreeU, int degreeV, int rows, int cols,
+                                     bool rational = true) {
     Surface<double> s;
     s.degreeU = degreeU;
     s.degreeV = degreeV;
@@ -56,7 +57,8 @@ inline Surface<double> randomSurface(std::mt19937& rng, int degreeU, int degreeV
 }
 
 // Parameters spread over [start, end] including both ends and every knot value.
-inline std::vector<double> sampleParameters(const std::vector<double>& knots, double start, double end, int count = 101) {
+inline std::vector<double> sampleParameters(const std::vector<double>& knots, double start, double end,
+                                            int count = 101) {
     std::vector<double> t;
     for (int i = 0; i < count; ++i) t.push_back(start + (end - start) * i / (count - 1));
     for (double k : knots)

@@ -1,6 +1,48 @@
+# Unit tests of the command-line helpers.
+add_executable(ui_tests test_args.cpp test_json.cpp)
+target_link_libraries(ui_tests PRIVATE mimicface_cli Catch2::Catch2WithMain)
+catch_discover_tests(ui_tests)
+
 # Command-line behaviour of the mimicface executable: exit codes, usage errors, outputs.
 set(mf $<TARGET_FILE:mimicface>)
 set(samples ${PROJECT_SOURCE_DIR}/assets/samples)
 
-add_test(NAME cli.help COMMAND ${mf} --help)
-set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "fit-curve.*bench")
+# mimicface_cli_test(NAME EXIT code [MATCH regex] COMMAND args...): runs mimicface with args and
+# passes when it exits with `code` and, if given, its output matches `regex`.
+function(mimicface_cli_test)
+  cmake_parse_arguments(ARG "" "NAME;EXIT;MATCH" "COMMAND" ${ARGN})
+  add_test(NAME cli.${ARG_NAME}
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:mimicface> -DEXPECT=${ARG_EXIT} "-DMATCH=${ARG_MATCH}"
+                   "-DARGS=${ARG_COMMAND}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+endfunction()
+
+mimicface_cli_test(NAME help EXIT 0 MATCH "fit-curve.*bench" COMMAND --help)
+mimicface_cli_test(NAME no-arguments EXIT 0 MATCH "usage: mimicface <command>" COMMAND "")
+mimicface_cli_test(NAME unknown-command EXIT 2 MATCH "unknown command 'frobnicate'" COMMAND frobnicate)
+mimicface_cli_test(NAME fit-curve.help EXIT 0 MATCH "--end thesis.bessel.natural.tangents" COMMAND fit-curve --help)
+mimicface_cli_test(NAME fit-curve.json EXIT 0 MATCH "\"degree\":3,\"knots\":.0,0,0,0,.*\"max_residual\":"
+                   COMMAND fit-curve --points ${samples}/ict_jawline.txt --json)
+mimicface_cli_test(NAME fit-curve.tangents EXIT 0 MATCH "max_residual"
+                   COMMAND fit-curve --points ${samples}/ict_jawline.txt --end tangents --t0 0,-20,1 --t1 0,20,-1 --json)
+mimicface_cli_test(NAME fit-curve.unknown-option EXIT 2 MATCH "unknown option --colour" COMMAND fit-curve --points x --colour red)
+mimicface_cli_test(NAME fit-curve.bad-param EXIT 2 MATCH "--param: 'spline' is not one of uniform.chord.centripetal"
+                   COMMAND fit-curve --points x --param spline)
+mimicface_cli_test(NAME fit-curve.bad-tangent EXIT 2 MATCH "--t0: expected x,y,z"
+                   COMMAND fit-curve --points x --end tangents --t0 1,2 --t1 1,2,3)
+mimicface_cli_test(NAME fit-curve.tangent-without-end EXIT 2 MATCH "--t0 and --t1 need --end tangents"
+                   COMMAND fit-curve --points x --t0 1,2,3)
+mimicface_cli_test(NAME fit-curve.missing-points EXIT 2 MATCH "--points FILE is required" COMMAND fit-curve --json)
+mimicface_cli_test(NAME fit-curve.missing-file EXIT 1 MATCH "/no/such/file.txt: no such file"
+                   COMMAND fit-curve --points /no/such/file.txt)
+mimicface_cli_test(NAME fit-curve.bad-file EXIT 1 MATCH "bad_points.txt:3: expected 3 numbers x y z, found 2"
+                   COMMAND fit-curve --points ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_points.txt)
+mimicface_cli_test(NAME fit-curve.coincident EXIT 1 MATCH "point 1 and point 2 coincide"
+                   COMMAND fit-curve --points ${CMAKE_CURRENT_SOURCE_DIR}/data/coincident_points.txt)
+mimicface_cli_test(NAME fit-curve.zcm EXIT 0 MATCH "wrote .*fit.zcm \\(19 control points"
+                   COMMAND fit-curve --points ${samples}/ict_jawline.txt --zcm ${CMAKE_CURRENT_BINARY_DIR}/fit.zcm)
+mimicface_cli_test(NAME bench.unknown EXIT 2 MATCH "unknown benchmark 'gpu-magic'" COMMAND bench gpu-magic)
+mimicface_cli_test(NAME bench.missing EXIT 2 MATCH "which benchmark" COMMAND bench)
+mimicface_cli_test(NAME bench.bad-grid EXIT 2 MATCH "--grid: 1 is outside" COMMAND bench cpu-eval --grid 1)
+mimicface_cli_test(NAME bench.cpu-eval EXIT 0 MATCH "\"positions_float_pts_per_s\":[0-9]"
+                   COMMAND bench cpu-eval --grid 32 --json)
+mimicface_cli_test(NAME bench.fit EXIT 0 MATCH "\"fit_34_curves_ms\":[0-9]" COMMAND bench fit --json)

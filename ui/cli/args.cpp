@@ -75,7 +75,8 @@ void ArgParser::parseOrThrow(std::span<const std::string> args) {
                 if (i + 1 >= args.size()) throw UsageError("option --" + name + " needs a value " + spec->valueName);
                 *spec->text = args[++i];
             }
-        } else if (arg.size() > 1 && arg[0] == '-' && !std::isdigit(static_cast<unsigned char>(arg[1])) && arg[1] != '.') {
+        } else if (arg.size() > 1 && arg[0] == '-' && !std::isdigit(static_cast<unsigned char>(arg[1])) &&
+                   arg[1] != '.') {
             throw UsageError("unknown option " + arg);
         } else {
             if (nextPositional >= positionals_.size()) throw UsageError("unexpected argument '" + arg + "'");

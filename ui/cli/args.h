@@ -56,7 +56,6 @@ private:
 double parseDouble(const std::string& text, const std::string& what);
 long parseInteger(const std::string& text, const std::string& what, long min, long max);
 glm::dvec3 parseVec3(const std::string& text, const std::string& what);
-std::string parseChoice(const std::string& text, const std::string& what,
-                        std::span<const char* const> choices);
+std::string parseChoice(const std::string& text, const std::string& what, std::span<const char* const> choices);
 
 }  // namespace mf::cli

@@ -18,25 +18,25 @@ TEST_CASE("banded LU solves random banded systems", "[nurbs][banded-solver]") {
     for (int kl = 0; kl <= 3; ++kl)
         for (int ku = 0; ku <= 3; ++ku)
             for (bool dominant : {false, true}) {
-            const int n = 40;
-            BandedMatrix<double> a(n, kl, ku);
-            std::vector<std::vector<double>> dense(n, std::vector<double>(n, 0.0));
-            for (int i = 0; i < n; ++i)
-                for (int j = std::max(0, i - kl); j <= std::min(n - 1, i + ku); ++j)
-                    dense[i][j] = a.at(i, j) = value(rng) + (dominant && i == j ? 8.0 : 0.0);
-            std::vector<glm::dvec3> x(n), b(n, glm::dvec3(0.0));
-            for (auto& xi : x) xi = glm::dvec3(value(rng), value(rng), value(rng));
-            for (int i = 0; i < n; ++i)
-                for (int j = 0; j < n; ++j) b[i] += dense[i][j] * x[j];
-            const std::vector<glm::dvec3> rhs = b;
-            REQUIRE(a.factorise().ok());
-            a.solve(std::span<glm::dvec3>(b));
-            for (int i = 0; i < n; ++i) {
-                glm::dvec3 residual = -rhs[i];
-                for (int j = 0; j < n; ++j) residual += dense[i][j] * b[j];
-                CHECK(glm::length(residual) < 1e-12 * (1 + glm::length(rhs[i])));
-                if (dominant) CHECK(glm::length(b[i] - x[i]) < 1e-13);
-            }
+                const int n = 40;
+                BandedMatrix<double> a(n, kl, ku);
+                std::vector<std::vector<double>> dense(n, std::vector<double>(n, 0.0));
+                for (int i = 0; i < n; ++i)
+                    for (int j = std::max(0, i - kl); j <= std::min(n - 1, i + ku); ++j)
+                        dense[i][j] = a.at(i, j) = value(rng) + (dominant && i == j ? 8.0 : 0.0);
+                std::vector<glm::dvec3> x(n), b(n, glm::dvec3(0.0));
+                for (auto& xi : x) xi = glm::dvec3(value(rng), value(rng), value(rng));
+                for (int i = 0; i < n; ++i)
+                    for (int j = 0; j < n; ++j) b[i] += dense[i][j] * x[j];
+                const std::vector<glm::dvec3> rhs = b;
+                REQUIRE(a.factorise().ok());
+                a.solve(std::span<glm::dvec3>(b));
+                for (int i = 0; i < n; ++i) {
+                    glm::dvec3 residual = -rhs[i];
+                    for (int j = 0; j < n; ++j) residual += dense[i][j] * b[j];
+                    CHECK(glm::length(residual) < 1e-12 * (1 + glm::length(rhs[i])));
+                    if (dominant) CHECK(glm::length(b[i] - x[i]) < 1e-13);
+                }
             }
 }
 

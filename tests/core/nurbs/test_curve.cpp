@@ -18,7 +18,8 @@ Curve<double> unitCircle() {
     c.knots = {0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1};
     const double corners[9][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}, {1, 0}};
     for (int i = 0; i < 9; ++i)
-        c.controlPoints.push_back(homogeneous(Vec3<double>(corners[i][0], corners[i][1], 0), i % 2 ? std::sqrt(0.5) : 1.0));
+        c.controlPoints.push_back(
+            homogeneous(Vec3<double>(corners[i][0], corners[i][1], 0), i % 2 ? std::sqrt(0.5) : 1.0));
     return c;
 }
 
@@ -53,7 +54,8 @@ TEST_CASE("curve derivatives match finite differences", "[nurbs][curve]") {
             const auto lo = curveDerivatives(c, u - h, 1), hi = curveDerivatives(c, u + h, 1);
             // Skip parameters whose difference stencil straddles a knot (derivatives jump there).
             const int span = findSpan<double>(c.knots, degree, u);
-            if (findSpan<double>(c.knots, degree, u - h) != span || findSpan<double>(c.knots, degree, u + h) != span) continue;
+            if (findSpan<double>(c.knots, degree, u - h) != span || findSpan<double>(c.knots, degree, u + h) != span)
+                continue;
             for (int k = 0; k < 3; ++k) {
                 CHECK(d[1][k] == Approx((hi[0][k] - lo[0][k]) / (2 * h)).margin(1e-5 * (1 + std::abs(d[1][k]))));
                 if (degree >= 2)

@@ -33,7 +33,8 @@ TEST_CASE("a line becomes a cubic with evenly spaced control points", "[nurbs][d
     REQUIRE(cubic.ok());
     REQUIRE(cubic->numControlPoints() == 4);
     for (int i = 0; i < 4; ++i)
-        CHECK(glm::length(cartesian(cubic->controlPoints[static_cast<size_t>(i)]) - Vec3<double>(i, 2 * i, 3 * i)) < 1e-13);
+        CHECK(glm::length(cartesian(cubic->controlPoints[static_cast<size_t>(i)]) - Vec3<double>(i, 2 * i, 3 * i)) <
+              1e-13);
 }
 
 TEST_CASE("an elevated rational circle stays on the unit circle", "[nurbs][degree-elevation]") {

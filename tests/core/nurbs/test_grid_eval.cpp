@@ -104,7 +104,8 @@ TEST_CASE("editing control points re-evaluates with the same tables", "[nurbs][g
     std::vector<Vec3<double>> p(e->numPoints());
     e->positions(p);
     for (size_t i = 0; i < us.size(); ++i)
-        for (size_t j = 0; j < vs.size(); ++j) CHECK(glm::length(p[i * vs.size() + j] - surfacePoint(s, us[i], vs[j])) < 1e-13);
+        for (size_t j = 0; j < vs.size(); ++j)
+            CHECK(glm::length(p[i * vs.size() + j] - surfacePoint(s, us[i], vs[j])) < 1e-13);
     s.at(0, 0).w = 0;
     CHECK(e->setControlPoints(s.controlPoints).message().find("control point (0,0) has weight 0") == 0);
     s.controlPoints.pop_back();
@@ -130,7 +131,8 @@ TEST_CASE("the grid evaluator refuses what it cannot evaluate", "[nurbs][grid-ev
     std::mt19937 rng(56);
     const Surface<double> quartic = test::randomSurface(rng, 4, 3, 6, 5);
     const std::vector<double> t = {0, 0.5, 1};
-    CHECK(SurfaceGridEvaluator<double>::create(quartic, t, t).error().message.find("degrees 1 to 3") != std::string::npos);
+    CHECK(SurfaceGridEvaluator<double>::create(quartic, t, t).error().message.find("degrees 1 to 3") !=
+          std::string::npos);
     const Surface<double> s = test::randomSurface(rng, 3, 3, 5, 5);
     const std::vector<double> bad = {0, std::nan(""), 1};
     CHECK(SurfaceGridEvaluator<double>::create(s, bad, t).error().message == "a u grid parameter is not finite");

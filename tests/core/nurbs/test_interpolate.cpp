@@ -17,8 +17,10 @@ std::vector<glm::dvec3> helixPoints(int count, std::mt19937& rng) {
     return points;
 }
 
-const Parameterisation kParams[] = {Parameterisation::Uniform, Parameterisation::ChordLength, Parameterisation::Centripetal};
-const EndCondition kEnds[] = {EndCondition::Thesis, EndCondition::Bessel, EndCondition::Natural, EndCondition::Tangents};
+const Parameterisation kParams[] = {Parameterisation::Uniform, Parameterisation::ChordLength,
+                                    Parameterisation::Centripetal};
+const EndCondition kEnds[] = {EndCondition::Thesis, EndCondition::Bessel, EndCondition::Natural,
+                              EndCondition::Tangents};
 
 }  // namespace
 
@@ -40,7 +42,8 @@ TEST_CASE("the curve passes through every data point, for every option", "[nurbs
                 for (size_t k = 0; k < points.size(); ++k)
                     CHECK(glm::length(curvePoint(c, fit->parameters[k]) - points[k]) < 1e-9);
                 // Knots: 4 zeros, the interior parameters, 4 ones.
-                for (int k = 1; k < count - 1; ++k) CHECK(c.knots[static_cast<size_t>(k + 3)] == fit->parameters[static_cast<size_t>(k)]);
+                for (int k = 1; k < count - 1; ++k)
+                    CHECK(c.knots[static_cast<size_t>(k + 3)] == fit->parameters[static_cast<size_t>(k)]);
                 CHECK(c.knots[3] == 0.0);
                 CHECK(c.knots[c.knots.size() - 4] == 1.0);
             }
@@ -87,7 +90,8 @@ TEST_CASE("end conditions hold", "[nurbs][interpolate]") {
         // Parabola through (t0, q0), (t1, q1), (t2, q2), differentiated at t0.
         const double a = t[0], b = t[1], c = t[2];
         const glm::dvec3 expected = points[0] * ((2 * a - b - c) / ((a - b) * (a - c))) +
-                                    points[1] * ((a - c) / ((b - a) * (b - c))) + points[2] * ((a - b) / ((c - a) * (c - b)));
+                                    points[1] * ((a - c) / ((b - a) * (b - c))) +
+                                    points[2] * ((a - b) / ((c - a) * (c - b)));
         CHECK(glm::length(curveDerivatives(fit->curve, 0.0, 1)[1] - expected) < 1e-9);
         // Unlike thesis, the end is not flat.
         CHECK(glm::length(curveDerivatives(fit->curve, 0.0, 1)[1]) > 1);
@@ -101,7 +105,8 @@ TEST_CASE("a curve sampled from a known cubic is reproduced", "[nurbs][interpola
     auto cubicDerivative = [&](double t) { return b + t * (2.0 * c + 3 * t * d); };
     std::vector<glm::dvec3> points;
     for (int k = 0; k <= 8; ++k) points.push_back(cubic(k / 8.0));
-    auto fit = interpolateCurve(points, {Parameterisation::Uniform, EndCondition::Tangents, cubicDerivative(0), cubicDerivative(1)});
+    auto fit = interpolateCurve(
+        points, {Parameterisation::Uniform, EndCondition::Tangents, cubicDerivative(0), cubicDerivative(1)});
     REQUIRE(fit.ok());
     for (int i = 0; i <= 100; ++i) CHECK(glm::length(curvePoint(fit->curve, i / 100.0) - cubic(i / 100.0)) < 1e-12);
 }
@@ -165,11 +170,13 @@ TEST_CASE("bad grids give errors", "[nurbs][interpolate]") {
     grid[1].push_back({2, 1, NAN});
     CHECK(interpolateSurface(grid).error().message == "grid row 1 point 2 is not finite");
     grid[1][2].z = 0;
-    CHECK(interpolateSurface(grid, {Parameterisation::ChordLength, EndCondition::Tangents}).error().message.find("not tangents") !=
-          std::string::npos);
+    CHECK(interpolateSurface(grid, {Parameterisation::ChordLength, EndCondition::Tangents})
+              .error()
+              .message.find("not tangents") != std::string::npos);
     CHECK(interpolateSurface(std::vector<std::vector<glm::dvec3>>{grid[0]}).error().message ==
           "a surface needs at least 2 rows of points, got 1");
-    std::vector<std::vector<glm::dvec3>> columnsCoincide = {{{0, 0, 0}, {0, 0, 0}, {1, 0, 0}}, {{0, 1, 0}, {0, 1, 0}, {1, 1, 0}}};
+    std::vector<std::vector<glm::dvec3>> columnsCoincide = {{{0, 0, 0}, {0, 0, 0}, {1, 0, 0}},
+                                                            {{0, 1, 0}, {0, 1, 0}, {1, 1, 0}}};
     CHECK(interpolateSurface(columnsCoincide).error().message.find("grid columns 0 and 1 get the same parameter") == 0);
 }
 

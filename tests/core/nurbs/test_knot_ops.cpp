@@ -46,8 +46,10 @@ TEST_CASE("inserting an existing knot and The NURBS Book Example 5.1 count", "[n
     auto q = insertKnot(c, 2.5);
     REQUIRE(q.ok());
     REQUIRE(q->numControlPoints() == 9);
-    for (int i = 0; i <= 2; ++i) CHECK(q->controlPoints[static_cast<size_t>(i)] == c.controlPoints[static_cast<size_t>(i)]);
-    for (int i = 7; i <= 8; ++i) CHECK(q->controlPoints[static_cast<size_t>(i)] == c.controlPoints[static_cast<size_t>(i - 1)]);
+    for (int i = 0; i <= 2; ++i)
+        CHECK(q->controlPoints[static_cast<size_t>(i)] == c.controlPoints[static_cast<size_t>(i)]);
+    for (int i = 7; i <= 8; ++i)
+        CHECK(q->controlPoints[static_cast<size_t>(i)] == c.controlPoints[static_cast<size_t>(i - 1)]);
     // alpha_4 = (5/2 - 1) / 3 = 1/2: Q_4 = (P_3 + P_4) / 2 (eq. 5.15).
     CHECK(glm::length(q->controlPoints[4] - (c.controlPoints[3] + c.controlPoints[4]) * 0.5) < 1e-15);
     CHECK(maxDistance(c, *q, 0, 5) < 1e-12);

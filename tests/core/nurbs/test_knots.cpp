@@ -10,7 +10,9 @@ namespace {
 // The NURBS Book Example 2.3 / Figure 2.6: degree 2, 8 control points.
 const std::vector<double> kExample23 = {0, 0, 0, 1, 2, 3, 4, 4, 5, 5, 5};
 
-bool mentions(const Status& s, const std::string& text) { return !s.ok() && s.message().find(text) != std::string::npos; }
+bool mentions(const Status& s, const std::string& text) {
+    return !s.ok() && s.message().find(text) != std::string::npos;
+}
 }  // namespace
 
 TEST_CASE("valid knot vectors pass", "[nurbs][knots]") {
@@ -24,7 +26,8 @@ TEST_CASE("each broken rule is named", "[nurbs][knots]") {
     CHECK(mentions(validateKnots<double>(kExample23, 0, 8), "degree 0 is not supported"));
     CHECK(mentions(validateKnots<double>(kExample23, 9, 8), "degree 9 is not supported"));
     CHECK(mentions(validateKnots<double>(std::vector<double>{0, 0, 1, 1}, 2, 2), "too few for degree 2"));
-    CHECK(mentions(validateKnots<double>(kExample23, 2, 7), "11 knots given, but 7 control points of degree 2 need 10"));
+    CHECK(
+        mentions(validateKnots<double>(kExample23, 2, 7), "11 knots given, but 7 control points of degree 2 need 10"));
 
     auto nan = kExample23;
     nan[4] = std::numeric_limits<double>::quiet_NaN();
@@ -43,16 +46,17 @@ TEST_CASE("each broken rule is named", "[nurbs][knots]") {
     CHECK(mentions(validateKnots<double>(std::vector<double>{0, 0, 0, 2, 2, 2, 5, 5, 5}, 2, 6),
                    "knot value 2 (knots 3 to 5) has multiplicity 3, more than 2 (the degree) inside the domain"));
     // End multiplicity degree + 2.
-    CHECK(mentions(validateKnots<double>(std::vector<double>{0, 0, 0, 0, 1, 2, 2, 2}, 2, 5), "more than 3 (degree + 1)"));
+    CHECK(
+        mentions(validateKnots<double>(std::vector<double>{0, 0, 0, 0, 1, 2, 2, 2}, 2, 5), "more than 3 (degree + 1)"));
 }
 
 TEST_CASE("span search matches The NURBS Book and is exact at both ends", "[nurbs][knots]") {
     const std::span<const double> u(kExample23);
-    CHECK(findSpan(u, 2, 2.5) == 4);   // Example 2.3
-    CHECK(findSpan(u, 2, 0.0) == 2);   // start of the domain
+    CHECK(findSpan(u, 2, 2.5) == 4);  // Example 2.3
+    CHECK(findSpan(u, 2, 0.0) == 2);  // start of the domain
     CHECK(findSpan(u, 2, 0.5) == 2);
-    CHECK(findSpan(u, 2, 1.0) == 3);   // at a knot: the span it starts
-    CHECK(findSpan(u, 2, 4.0) == 7);   // double knot 4: the span after it
+    CHECK(findSpan(u, 2, 1.0) == 3);  // at a knot: the span it starts
+    CHECK(findSpan(u, 2, 4.0) == 7);  // double knot 4: the span after it
     CHECK(findSpan(u, 2, 4.999) == 7);
     CHECK(findSpan(u, 2, 5.0) == 7);   // u equal to the last knot: the last non-empty span
     CHECK(findSpan(u, 2, 7.0) == 7);   // beyond the end clamps

@@ -33,7 +33,8 @@ Surface<double> cylinderQuarter(double height) {
     const Vec3<double> arc[3] = {{1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
     const double w[3] = {1, std::sqrt(0.5), 1};
     for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 2; ++j) s.controlPoints.push_back(homogeneous(arc[i] + Vec3<double>(0, 0, height * j), w[i]));
+        for (int j = 0; j < 2; ++j)
+            s.controlPoints.push_back(homogeneous(arc[i] + Vec3<double>(0, 0, height * j), w[i]));
     return s;
 }
 
@@ -45,7 +46,8 @@ TEST_CASE("bilinear patch: points, derivatives and normals in closed form", "[nu
     REQUIRE(validateSurface(s).ok());
     for (double u : {0.0, 0.25, 0.6, 1.0})
         for (double v : {0.0, 0.3, 0.5, 1.0}) {
-            const Vec3<double> expected = (1 - u) * (1 - v) * p[0][0] + (1 - u) * v * p[0][1] + u * (1 - v) * p[1][0] + u * v * p[1][1];
+            const Vec3<double> expected =
+                (1 - u) * (1 - v) * p[0][0] + (1 - u) * v * p[0][1] + u * (1 - v) * p[1][0] + u * v * p[1][1];
             const Vec3<double> su = (1 - v) * (p[1][0] - p[0][0]) + v * (p[1][1] - p[0][1]);
             const Vec3<double> sv = (1 - u) * (p[0][1] - p[0][0]) + u * (p[1][1] - p[1][0]);
             const Vec3<double> suv = p[1][1] - p[1][0] - p[0][1] + p[0][0];

@@ -1,0 +1,63 @@
+#include "ui/cli/args.h"
+
+#include <catch2/catch.hpp>
+
+using namespace mf::cli;
+
+namespace {
+std::vector<std::string> words(std::initializer_list<const char*> list) {
+    return {list.begin(), list.end()};
+}
+}  // namespace
+
+TEST_CASE("options, flags and positionals parse", "[cli][args]") {
+    std::string input, mode = "fast";
+    bool json = false;
+    ArgParser p("demo", "A demo.");
+    p.positional("INPUT", "the input", &input);
+    p.option("mode", "M", "the mode", &mode);
+    p.flag("json", "JSON output", &json);
+    const auto args = words({"in.txt", "--mode=slow", "--json"});
+    CHECK(!p.parse(args));
+    CHECK(input == "in.txt");
+    CHECK(mode == "slow");
+    CHECK(json);
+    CHECK(p.given("mode"));
+}
+
+TEST_CASE("usage errors return exit code 2, --help returns 0", "[cli][args]") {
+    std::string input, mode;
+    bool json = false;
+    auto parser = [&] {
+        ArgParser p("demo", "A demo.");
+        p.positional("INPUT", "the input", &input);
+        p.option("mode", "M", "the mode", &mode);
+        p.flag("json", "JSON output", &json);
+        return p;
+    };
+    CHECK(parser().parse(words({"a", "--bogus"})) == kExitUsage);
+    CHECK(parser().parse(words({"a", "-x"})) == kExitUsage);
+    CHECK(parser().parse(words({})) == kExitUsage);               // missing INPUT
+    CHECK(parser().parse(words({"a", "b"})) == kExitUsage);       // unexpected argument
+    CHECK(parser().parse(words({"a", "--mode"})) == kExitUsage);  // missing value
+    CHECK(parser().parse(words({"a", "--json=1"})) == kExitUsage);
+    CHECK(parser().parse(words({"a", "--json", "--json"})) == kExitUsage);
+    CHECK(parser().parse(words({"--help"})) == 0);
+    CHECK(parser().usage().find("--mode M") != std::string::npos);
+}
+
+TEST_CASE("value converters reject malformed values", "[cli][args]") {
+    CHECK(parseDouble("-1.5e3", "--x") == -1500.0);
+    CHECK(parseDouble("-3", "--x") == -3.0);
+    CHECK_THROWS_WITH(parseDouble("1.5x", "--x"), "--x: '1.5x' is not a finite number");
+    CHECK_THROWS_WITH(parseDouble("nan", "--x"), "--x: 'nan' is not a finite number");
+    CHECK(parseInteger("42", "--n", 1, 100) == 42);
+    CHECK_THROWS_WITH(parseInteger("0", "--n", 1, 100), "--n: 0 is outside [1, 100]");
+    CHECK_THROWS_WITH(parseInteger("4.2", "--n", 1, 100), "--n: '4.2' is not an integer");
+    CHECK(parseVec3("1,-2,3.5", "--t0") == glm::dvec3(1, -2, 3.5));
+    CHECK_THROWS_WITH(parseVec3("1,2", "--t0"), "--t0: expected x,y,z, got '1,2'");
+    CHECK_THROWS_WITH(parseVec3("1,2,3,4", "--t0"), "--t0: '3,4' is not a finite number");
+    static constexpr const char* choices[] = {"a", "b"};
+    CHECK(parseChoice("b", "--c", choices) == "b");
+    CHECK_THROWS_WITH(parseChoice("z", "--c", choices), "--c: 'z' is not one of a|b");
+}
