@@ -56,7 +56,7 @@ TEST_CASE("value converters reject malformed values", "[cli][args]") {
     CHECK_THROWS_WITH(parseInteger("4.2", "--n", 1, 100), "--n: '4.2' is not an integer");
     CHECK(parseVec3("1,-2,3.5", "--t0") == glm::dvec3(1, -2, 3.5));
     CHECK_THROWS_WITH(parseVec3("1,2", "--t0"), "--t0: expected x,y,z, got '1,2'");
-    CHECK_THROWS_WITH(parseVec3("1,2,3,4", "--t0"), "--t0: '3,4' is not a finite number");
+    CHECK_THROWS_WITH(parseVec3("1,2,3,4", "--t0"), "--t0: expected x,y,z, got '1,2,3,4'");
     static constexpr const char* choices[] = {"a", "b"};
     CHECK(parseChoice("b", "--c", choices) == "b");
     CHECK_THROWS_WITH(parseChoice("z", "--c", choices), "--c: 'z' is not one of a|b");
