@@ -25,5 +25,6 @@ enable_testing()
 # Layers, bottom up (DESIGN.md): dependencies point downwards only.
 add_subdirectory(core)
 add_subdirectory(shaders)
+add_subdirectory(engine)
 add_subdirectory(ui)
 add_subdirectory(tests)

@@ -1,32 +1,40 @@
-# GLSL compiled to SPIR-V in the build tree with glslangValidator, include dependencies tracked
-# through depfiles.
-#   mimicface_add_shader(TARGET target SOURCE file.comp [OUTPUT name.spv] [DEFINES A B=1])
-# adds to `target` (created on first use) a rule building ${CMAKE_CURRENT_BINARY_DIR}/<OUTPUT>.
+# GLSL compiled to SPIR-V in the build tree with glslangValidator (no SPIR-V in git), include
+# dependencies tracked through depfiles, and embedded in the program as C arrays, so that the
+# executable finds its shaders wherever it is installed.
+#   mimicface_add_shader(SOURCE file.comp [NAME name] [DEFINES A B=1])
+# builds ${MIMICFACE_SHADER_DIR}/<name>.h holding `const uint32_t <name>[]` (name defaults to the
+# source's file name with '.' replaced by '_', e.g. evaluate_grid_comp), and adds it to the
+# mimicface_shaders target. Link mimicface_shaders to include "shaders/<name>.h".
+set(MIMICFACE_SHADER_DIR ${CMAKE_CURRENT_BINARY_DIR}/include/shaders)
+add_library(mimicface_shaders INTERFACE)
+target_include_directories(mimicface_shaders INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/include)
+add_custom_target(mimicface_shaders_spirv ALL)
+add_dependencies(mimicface_shaders mimicface_shaders_spirv)
+
 function(mimicface_add_shader)
-  cmake_parse_arguments(ARG "" "TARGET;SOURCE;OUTPUT" "DEFINES" ${ARGN})
-  if(NOT ARG_OUTPUT)
-    set(ARG_OUTPUT ${ARG_SOURCE}.spv)
+  cmake_parse_arguments(ARG "" "SOURCE;NAME" "DEFINES" ${ARGN})
+  if(NOT ARG_NAME)
+    string(REPLACE "." "_" ARG_NAME ${ARG_SOURCE})
   endif()
   set(input ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_SOURCE})
-  set(output ${CMAKE_CURRENT_BINARY_DIR}/${ARG_OUTPUT})
+  set(output ${MIMICFACE_SHADER_DIR}/${ARG_NAME}.h)
   list(TRANSFORM ARG_DEFINES PREPEND -D)
   add_custom_command(
     OUTPUT ${output}
-    COMMAND Vulkan::glslangValidator --quiet --target-env vulkan1.2 -I${PROJECT_SOURCE_DIR} ${ARG_DEFINES}
-            --depfile ${output}.d -o ${output} ${input}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${MIMICFACE_SHADER_DIR}
+    COMMAND Vulkan::glslangValidator --quiet --target-env vulkan1.1 -I${PROJECT_SOURCE_DIR} ${ARG_DEFINES}
+            --depfile ${output}.d --vn ${ARG_NAME} -o ${output} ${input}
     DEPENDS ${input}
     DEPFILE ${output}.d
-    COMMENT "GLSL ${ARG_OUTPUT}"
+    COMMENT "GLSL ${ARG_SOURCE} -> ${ARG_NAME}"
     VERBATIM)
-  if(NOT TARGET ${ARG_TARGET})
-    add_custom_target(${ARG_TARGET} ALL)
-  endif()
-  set_property(TARGET ${ARG_TARGET} APPEND PROPERTY SOURCES ${output})
-  add_custom_target(${ARG_TARGET}_${ARG_OUTPUT} DEPENDS ${output})
-  add_dependencies(${ARG_TARGET} ${ARG_TARGET}_${ARG_OUTPUT})
+  add_custom_target(mimicface_shader_${ARG_NAME} DEPENDS ${output})
+  add_dependencies(mimicface_shaders_spirv mimicface_shader_${ARG_NAME})
 endfunction()
 
-# Proves that core/nurbs/shared_basis.h, the one definition of the basis functions, compiles as
-# GLSL in float and double, as the C++ evaluator compiles it.
-mimicface_add_shader(TARGET mimicface_shaders SOURCE basis_check.comp)
-mimicface_add_shader(TARGET mimicface_shaders SOURCE basis_check.comp OUTPUT basis_check_double.comp.spv DEFINES MF_CHECK_DOUBLE)
+# core/nurbs/shared_basis.h, the one definition of the basis functions, compiled as GLSL in float
+# and in double, as the C++ evaluator compiles it.
+mimicface_add_shader(SOURCE basis_check.comp)
+mimicface_add_shader(SOURCE basis_check.comp NAME basis_check_double_comp DEFINES MF_CHECK_DOUBLE)
+# The compute evaluator: every surface on a parameter grid.
+mimicface_add_shader(SOURCE evaluate_grid.comp)

@@ -1,0 +1,18 @@
+#pragma once
+// C++ side of engine/gpu_layout.h, with the layout checked against std430.
+
+#include <glm/vec4.hpp>
+
+#include <cstddef>
+
+namespace mf::gpu {
+using vec4 = glm::vec4;
+#include "engine/gpu_layout.h"
+
+static_assert(sizeof(GpuSurface) == 48);
+static_assert(offsetof(GpuSurface, controlOffset) == 16);
+static_assert(offsetof(GpuSurface, vertexOffset) == 28);
+static_assert(offsetof(GpuSurface, gridV) == 36);
+static_assert(sizeof(GpuVertex) == 32);
+static_assert(offsetof(GpuVertex, normal) == 16);
+}  // namespace mf::gpu
