@@ -4,6 +4,7 @@ add_library(mimicface_engine STATIC
   compute_evaluator.cpp
   context.cpp
   device_selection.cpp
+  gpu_model.cpp
   memory.cpp
   vk/check.cpp
 )

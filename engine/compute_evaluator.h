@@ -1,56 +1,41 @@
 #pragma once
-// The GPU compute evaluator: the surfaces' homogeneous control points and knots live in storage
-// buffers; one dispatch evaluates every surface on its parameter grid into a vertex buffer of
-// positions and unit normals (shaders/evaluate_grid.comp), which an indexed draw can render.
-// Edits upload only the changed range of control points.
+// The GPU compute evaluator: one dispatch evaluates every surface of a GpuModel on a gridU x gridV
+// parameter grid (uniform over each surface's domain) into a vertex buffer of positions and unit
+// normals (shaders/evaluate_grid.comp); vertex (i, j) of surface s is s * gridU * gridV + i * gridV + j.
 
-#include "core/nurbs/surface.h"
-#include "engine/buffer.h"
-#include "engine/gpu_types.h"
-
-#include <memory>
-#include <span>
-#include <vector>
+#include "engine/gpu_model.h"
 
 namespace mf {
 
 class ComputeEvaluator {
 public:
-    static Result<std::unique_ptr<ComputeEvaluator>> create(Context& context);
+    static Result<std::unique_ptr<ComputeEvaluator>> create(Context& context, const GpuModel& model, int gridU, int gridV);
 
-    // Uploads the surfaces (as float) and sizes the output for each on a gridU x gridV grid,
-    // uniform over its parameter domain. Surfaces of degree above 3 are refused.
-    Status setSurfaces(std::span<const Surface<double>> surfaces, int gridU, int gridV);
-    // Replaces control points [first, first + points.size()) (row-major) of one surface, uploading
-    // only that range.
-    Status updateControlPoints(int surface, int first, std::span<const Vec4<double>> points);
-
-    // Records the dispatch and a barrier that makes the vertices visible to vertex input,
-    // storage reads and transfers.
+    // Records the dispatch, with barriers: uploads before it, and after it its vertices visible to
+    // vertex input, shader reads, transfers and the host.
     void record(VkCommandBuffer cmd) const;
     // Records, submits and waits.
     void evaluate();
 
     const Buffer& vertices() const { return vertices_; }
     std::vector<gpu::GpuVertex> readVertices() const;
-    int vertexOffset(int surface) const { return surfaces_[static_cast<size_t>(surface)].vertexOffset; }
-    int vertexCount() const { return vertexCount_; }
-    int surfaceCount() const { return static_cast<int>(surfaces_.size()); }
+    int gridU() const { return gridU_; }
+    int gridV() const { return gridV_; }
+    int vertexOffset(int surface) const { return surface * gridU_ * gridV_; }
+    int vertexCount() const { return model_.surfaceCount() * gridU_ * gridV_; }
 
 private:
-    explicit ComputeEvaluator(Context& context) : context_(context) {}
-    void bindBuffers();
+    ComputeEvaluator(Context& context, const GpuModel& model) : context_(context), model_(model) {}
 
     Context& context_;
-    vk::UniqueDescriptorSetLayout setLayout_;
+    const GpuModel& model_;
+    int gridU_ = 0, gridV_ = 0;
+    Buffer vertices_;
+    vk::UniqueDescriptorSetLayout outputLayout_;
     vk::UniquePipelineLayout pipelineLayout_;
     vk::UniquePipeline pipeline_;
-    vk::UniqueDescriptorPool descriptorPool_;
-    VkDescriptorSet descriptorSet_ = VK_NULL_HANDLE;
-    std::vector<gpu::GpuSurface> surfaces_;
-    Buffer surfaceBuffer_, controlBuffer_, knotBuffer_, vertices_;
-    int vertexCount_ = 0;
-    int maxGridPoints_ = 0;
+    vk::UniqueDescriptorPool pool_;
+    VkDescriptorSet outputSet_ = VK_NULL_HANDLE;
 };
 
 }  // namespace mf

@@ -1,25 +1,33 @@
 // GPU-visible structures, declared once in the subset of C++ and GLSL that both compile
-// (std430 layout; every member is a 4-byte int or float or a 16-byte-aligned vec4 at a 16-byte
-// offset). C++ includes it through engine/gpu_types.h, which static_asserts sizes and offsets;
-// shaders include it directly.
+// (std430 layout; every member is a 4-byte int or float, or a vec4/mat4 at a 16-byte offset).
+// C++ includes it through engine/gpu_types.h, which static_asserts sizes and offsets; shaders
+// include it directly.
 #ifndef MF_GPU_LAYOUT_H
 #define MF_GPU_LAYOUT_H
 
-// One surface of the compute evaluator's input: where its data lie in the shared buffers and
-// the grid it is evaluated on (gridU x gridV points, uniform over its parameter domain).
+// One surface: where its data lie in the model's shared buffers.
 struct GpuSurface {
     int degreeU;
     int degreeV;
     int rows;           // control points along u
     int cols;           // control points along v
-    int controlOffset;  // first homogeneous control point (w x, w y, w z, w) in the control buffer
-    int knotUOffset;    // first u knot in the knot buffer (rows + degreeU + 1 knots)
+    int controlOffset;  // first homogeneous control point (w x, w y, w z, w), row-major
+    int knotUOffset;    // first u knot (rows + degreeU + 1 knots)
     int knotVOffset;    // first v knot (cols + degreeV + 1 knots)
-    int vertexOffset;   // first output vertex; vertex (i, j) is vertexOffset + i * gridV + j
-    int gridU;
-    int gridV;
+    int firstPatch;     // first of its patches in the patch table
+    int patchesU;       // non-empty knot spans along u
+    int patchesV;       // and along v
     int reserved0;
     int reserved1;
+};
+
+// One patch of the tessellation pipeline: a non-empty knot span (u-span x v-span) of a surface,
+// whose (degreeU + 1) x (degreeV + 1) control window starts at (spanU - degreeU, spanV - degreeV).
+struct GpuPatch {
+    int surface;
+    int spanU;
+    int spanV;
+    int reserved;
 };
 
 // An evaluated surface point: position (w = 1) and unit normal (w = 0).

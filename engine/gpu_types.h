@@ -1,18 +1,21 @@
 #pragma once
 // C++ side of engine/gpu_layout.h, with the layout checked against std430.
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 
 #include <cstddef>
 
 namespace mf::gpu {
 using vec4 = glm::vec4;
+using mat4 = glm::mat4;
 #include "engine/gpu_layout.h"
 
 static_assert(sizeof(GpuSurface) == 48);
 static_assert(offsetof(GpuSurface, controlOffset) == 16);
-static_assert(offsetof(GpuSurface, vertexOffset) == 28);
-static_assert(offsetof(GpuSurface, gridV) == 36);
+static_assert(offsetof(GpuSurface, firstPatch) == 28);
+static_assert(offsetof(GpuSurface, patchesV) == 36);
+static_assert(sizeof(GpuPatch) == 16);
 static_assert(sizeof(GpuVertex) == 32);
 static_assert(offsetof(GpuVertex, normal) == 16);
 }  // namespace mf::gpu

@@ -74,10 +74,11 @@ Parity compare(const std::vector<Surface<double>>& surfaces, const ComputeEvalua
 
 TEST_CASE("compute evaluation matches the CPU double reference on a 65 x 65 grid", "[engine][compute-evaluator]") {
     auto context = test::gpuTestContext();
-    auto gpu = ComputeEvaluator::create(*context);
-    REQUIRE(gpu.ok());
     const auto surfaces = testModel();
-    REQUIRE((*gpu)->setSurfaces(surfaces, 65, 65).ok());
+    auto model = GpuModel::create(*context, surfaces);
+    REQUIRE(model.ok());
+    auto gpu = ComputeEvaluator::create(*context, **model, 65, 65);
+    REQUIRE(gpu.ok());
     CHECK((*gpu)->vertexCount() == 6 * 65 * 65);
     CHECK((*gpu)->vertexOffset(2) == 2 * 65 * 65);
     (*gpu)->evaluate();
@@ -91,9 +92,9 @@ TEST_CASE("compute evaluation matches the CPU double reference on a 65 x 65 grid
 
 TEST_CASE("an edit uploads its range and the next evaluation reflects it", "[engine][compute-evaluator]") {
     auto context = test::gpuTestContext();
-    auto gpu = ComputeEvaluator::create(*context);
     auto surfaces = testModel();
-    REQUIRE((*gpu)->setSurfaces(surfaces, 17, 17).ok());
+    auto model = GpuModel::create(*context, surfaces);
+    auto gpu = ComputeEvaluator::create(*context, **model, 17, 17);
     (*gpu)->evaluate();
     // Move one row of surface 4's net and change a weight.
     Surface<double>& s = surfaces[4];
@@ -102,7 +103,7 @@ TEST_CASE("an edit uploads its range and the next evaluation reflects it", "[eng
         s.at(2, j) = homogeneous(cartesian(s.at(2, j)) + Vec3<double>(0, 0, 0.5), j == 3 ? 1.7 : s.at(2, j).w);
         row.push_back(s.at(2, j));
     }
-    REQUIRE((*gpu)->updateControlPoints(4, 2 * s.cols, row).ok());
+    REQUIRE((*model)->updateControlPoints(4, 2 * s.cols, row).ok());
     (*gpu)->evaluate();
     const Parity parity = compare(surfaces, **gpu, 17);
     CHECK(parity.maxPositionError <= 2e-6);
@@ -110,21 +111,39 @@ TEST_CASE("an edit uploads its range and the next evaluation reflects it", "[eng
     test::requireNoValidationErrors(*context);
 }
 
-TEST_CASE("the compute evaluator refuses what it cannot evaluate", "[engine][compute-evaluator]") {
+TEST_CASE("the GPU model refuses what it cannot hold", "[engine][gpu-model]") {
     auto context = test::gpuTestContext();
-    auto gpu = ComputeEvaluator::create(*context);
     auto surfaces = testModel();
-    CHECK((*gpu)->setSurfaces({}, 9, 9).message() == "no surfaces to evaluate");
-    CHECK((*gpu)->setSurfaces(surfaces, 1, 9).message().find("outside 2..4096") != std::string::npos);
+    CHECK(GpuModel::create(*context, {}).error().message == "no surfaces to put on the GPU");
     surfaces[1].at(0, 0).w = 0;
-    CHECK((*gpu)->setSurfaces(surfaces, 9, 9).message().find("surface 1: control point (0,0) has weight 0") == 0);
+    CHECK(GpuModel::create(*context, surfaces).error().message.find("surface 1: control point (0,0) has weight 0") == 0);
     surfaces[1].at(0, 0).w = 1;
-    REQUIRE((*gpu)->setSurfaces(surfaces, 9, 9).ok());
+    auto model = GpuModel::create(*context, surfaces);
+    REQUIRE(model.ok());
+    CHECK(ComputeEvaluator::create(*context, **model, 1, 9).error().message.find("outside 2..4096") != std::string::npos);
     const std::vector<Vec4<double>> two(2, Vec4<double>(0, 0, 0, 1));
-    CHECK((*gpu)->updateControlPoints(9, 0, two).message() == "surface 9 does not exist");
-    CHECK((*gpu)->updateControlPoints(0, surfaces[0].rows * surfaces[0].cols - 1, two).message().find("outside the") !=
+    CHECK((*model)->updateControlPoints(9, 0, two).message() == "surface 9 does not exist");
+    CHECK((*model)->updateControlPoints(0, surfaces[0].rows * surfaces[0].cols - 1, two).message().find("outside the") !=
           std::string::npos);
     const std::vector<Vec4<double>> bad(1, Vec4<double>(0, 0, 0, -1));
-    CHECK((*gpu)->updateControlPoints(0, 0, bad).message().find("weight > 0") != std::string::npos);
+    CHECK((*model)->updateControlPoints(0, 0, bad).message().find("weight > 0") != std::string::npos);
+    test::requireNoValidationErrors(*context);
+}
+
+TEST_CASE("the patch table has one patch per non-empty knot span", "[engine][gpu-model]") {
+    auto context = test::gpuTestContext();
+    Surface<double> s = testModel()[0];  // bicubic
+    s.knotsU = {0, 0, 0, 0, 0.3, 0.3, 0.6, 1, 1, 1, 1};  // 7 rows: spans [0,.3), [.3,.6), [.6,1)
+    s.rows = 7;
+    s.knotsV = clampedUniformKnots<double>(s.cols, 3);  // every v-span non-empty
+    s.controlPoints.resize(static_cast<size_t>(s.rows * s.cols), Vec4<double>(0, 0, 0, 1));
+    auto model = GpuModel::create(*context, std::vector{s});
+    REQUIRE(model.ok());
+    const auto& g = (*model)->surface(0);
+    CHECK(g.patchesU == 3);
+    CHECK(g.patchesV == s.cols - 3);
+    CHECK((*model)->patchCount() == 3 * (s.cols - 3));
+    CHECK((*model)->patches()[0].spanU == 3);
+    CHECK((*model)->patches()[static_cast<size_t>(g.patchesV)].spanU == 5);  // span 4 is empty
     test::requireNoValidationErrors(*context);
 }

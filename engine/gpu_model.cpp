@@ -1,0 +1,139 @@
+#include "engine/gpu_model.h"
+
+#include "engine/vk/check.h"
+
+namespace mf {
+
+vk::UniqueShaderModule createShaderModule(VkDevice device, std::span<const uint32_t> code) {
+    VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    info.codeSize = code.size_bytes();
+    info.pCode = code.data();
+    VkShaderModule module = VK_NULL_HANDLE;
+    vk::check(vkCreateShaderModule(device, &info, nullptr, &module), "vkCreateShaderModule");
+    return vk::UniqueShaderModule(device, module);
+}
+
+vk::UniqueDescriptorSetLayout createStorageSetLayout(VkDevice device, uint32_t count, VkShaderStageFlags stages) {
+    std::vector<VkDescriptorSetLayoutBinding> bindings;
+    for (uint32_t b = 0; b < count; ++b) bindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr});
+    VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    info.bindingCount = count;
+    info.pBindings = bindings.data();
+    VkDescriptorSetLayout layout = VK_NULL_HANDLE;
+    vk::check(vkCreateDescriptorSetLayout(device, &info, nullptr, &layout), "vkCreateDescriptorSetLayout");
+    return vk::UniqueDescriptorSetLayout(device, layout);
+}
+
+void writeStorageSet(VkDevice device, VkDescriptorSet set, std::span<const Buffer* const> buffers) {
+    std::vector<VkDescriptorBufferInfo> infos(buffers.size());
+    std::vector<VkWriteDescriptorSet> writes(buffers.size());
+    for (size_t b = 0; b < buffers.size(); ++b) {
+        infos[b] = {buffers[b]->get(), 0, VK_WHOLE_SIZE};
+        writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        writes[b].dstSet = set;
+        writes[b].dstBinding = static_cast<uint32_t>(b);
+        writes[b].descriptorCount = 1;
+        writes[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        writes[b].pBufferInfo = &infos[b];
+    }
+    vkUpdateDescriptorSets(device, static_cast<uint32_t>(writes.size()), writes.data(), 0, nullptr);
+}
+
+Result<std::unique_ptr<GpuModel>> GpuModel::create(Context& context, std::span<const Surface<double>> surfaces) {
+    if (surfaces.empty()) return Error{"no surfaces to put on the GPU"};
+    std::unique_ptr<GpuModel> m(new GpuModel(context));
+    std::vector<glm::vec4> controls;
+    std::vector<float> knots;
+    for (size_t i = 0; i < surfaces.size(); ++i) {
+        const Surface<double>& s = surfaces[i];
+        if (Status v = validateSurface(s); !v) return Error{"surface " + std::to_string(i) + ": " + v.message()};
+        if (s.degreeU > 3 || s.degreeV > 3)
+            return Error{"surface " + std::to_string(i) + ": the GPU evaluators support degrees 1 to 3"};
+        gpu::GpuSurface g{};
+        g.degreeU = s.degreeU;
+        g.degreeV = s.degreeV;
+        g.rows = s.rows;
+        g.cols = s.cols;
+        g.controlOffset = static_cast<int>(controls.size());
+        g.knotUOffset = static_cast<int>(knots.size());
+        knots.insert(knots.end(), s.knotsU.begin(), s.knotsU.end());
+        g.knotVOffset = static_cast<int>(knots.size());
+        knots.insert(knots.end(), s.knotsV.begin(), s.knotsV.end());
+        for (const auto& p : s.controlPoints) controls.emplace_back(p);
+        g.firstPatch = static_cast<int>(m->patches_.size());
+        for (int su = s.degreeU; su < s.rows; ++su) {
+            if (!(s.knotsU[static_cast<size_t>(su)] < s.knotsU[static_cast<size_t>(su + 1)])) continue;
+            ++g.patchesU;
+            g.patchesV = 0;
+            for (int sv = s.degreeV; sv < s.cols; ++sv) {
+                if (!(s.knotsV[static_cast<size_t>(sv)] < s.knotsV[static_cast<size_t>(sv + 1)])) continue;
+                ++g.patchesV;
+                m->patches_.push_back({static_cast<int>(i), su, sv, 0});
+            }
+        }
+        m->surfaces_.push_back(g);
+    }
+    constexpr VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+    m->surfaceBuffer_ = Buffer(context, m->surfaces_.size() * sizeof(gpu::GpuSurface), storage, MemoryUse::GpuOnly);
+    m->controlBuffer_ = Buffer(context, controls.size() * sizeof(glm::vec4), storage, MemoryUse::GpuOnly);
+    m->knotBuffer_ = Buffer(context, knots.size() * sizeof(float), storage, MemoryUse::GpuOnly);
+    m->patchBuffer_ = Buffer(context, m->patches_.size() * sizeof(gpu::GpuPatch), storage, MemoryUse::GpuOnly);
+    m->surfaceBuffer_.upload(0, std::as_bytes(std::span(m->surfaces_)));
+    m->controlBuffer_.upload(0, std::as_bytes(std::span(controls)));
+    m->knotBuffer_.upload(0, std::as_bytes(std::span(knots)));
+    m->patchBuffer_.upload(0, std::as_bytes(std::span(m->patches_)));
+
+    const VkDevice device = context.device();
+    m->setLayout_ = createStorageSetLayout(device, kBindings,
+                                           VK_SHADER_STAGE_COMPUTE_BIT | VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT |
+                                               VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT);
+    const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindings};
+    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    poolInfo.maxSets = 1;
+    poolInfo.poolSizeCount = 1;
+    poolInfo.pPoolSizes = &poolSize;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    vk::check(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool), "vkCreateDescriptorPool");
+    m->pool_ = vk::UniqueDescriptorPool(device, pool);
+    VkDescriptorSetAllocateInfo allocate{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    allocate.descriptorPool = pool;
+    allocate.descriptorSetCount = 1;
+    const VkDescriptorSetLayout layout = m->setLayout_.get();
+    allocate.pSetLayouts = &layout;
+    vk::check(vkAllocateDescriptorSets(device, &allocate, &m->descriptorSet_), "vkAllocateDescriptorSets");
+    const Buffer* buffers[kBindings] = {&m->surfaceBuffer_, &m->controlBuffer_, &m->knotBuffer_, &m->patchBuffer_};
+    writeStorageSet(device, m->descriptorSet_, buffers);
+    return m;
+}
+
+GpuModel::~GpuModel() = default;
+
+Status GpuModel::updateControlPoints(int surface, int first, std::span<const Vec4<double>> points) {
+    if (surface < 0 || surface >= surfaceCount()) return Error{"surface " + std::to_string(surface) + " does not exist"};
+    const gpu::GpuSurface& s = surfaces_[static_cast<size_t>(surface)];
+    const long count = static_cast<long>(points.size());
+    if (first < 0 || first + count > static_cast<long>(s.rows) * s.cols)
+        return Error{"control points " + std::to_string(first) + " to " + std::to_string(first + count - 1) +
+                     " are outside the " + std::to_string(s.rows) + " x " + std::to_string(s.cols) + " net"};
+    std::vector<glm::vec4> values;
+    for (size_t i = 0; i < points.size(); ++i) {
+        const Vec4<double>& p = points[i];
+        if (!(p.w > 0) || !std::isfinite(p.w) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+            return Error{"control point " + std::to_string(first + static_cast<long>(i)) +
+                         " is not finite with a weight > 0"};
+        values.emplace_back(p);
+    }
+    controlBuffer_.upload(static_cast<VkDeviceSize>(s.controlOffset + first) * sizeof(glm::vec4),
+                          std::as_bytes(std::span(values)));
+    return {};
+}
+
+void GpuModel::recordUploadBarrier(VkCommandBuffer cmd, VkPipelineStageFlags stages) {
+    VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    barrier.srcAccessMask = VK_ACCESS_HOST_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
+    barrier.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_HOST_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT, stages, 0, 1, &barrier, 0,
+                         nullptr, 0, nullptr);
+}
+
+}  // namespace mf

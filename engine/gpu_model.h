@@ -1,0 +1,59 @@
+#pragma once
+// The surfaces on the GPU: one table of surfaces, their homogeneous control points (as float)
+// and knots, and the patch table (one entry per non-empty knot span), in storage buffers that
+// every GPU evaluator binds as descriptor set 0:
+//   binding 0 GpuSurface[]   binding 1 vec4 control points[]   binding 2 float knots[]
+//   binding 3 GpuPatch[]
+// An edit uploads only the changed range of control points.
+
+#include "core/nurbs/surface.h"
+#include "engine/buffer.h"
+#include "engine/gpu_types.h"
+
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace mf {
+
+class GpuModel {
+public:
+    static constexpr uint32_t kBindings = 4;
+
+    // Refuses invalid surfaces and degrees above 3, naming the surface.
+    static Result<std::unique_ptr<GpuModel>> create(Context& context, std::span<const Surface<double>> surfaces);
+    ~GpuModel();
+
+    // Replaces control points [first, first + points.size()) (row-major) of one surface.
+    Status updateControlPoints(int surface, int first, std::span<const Vec4<double>> points);
+
+    int surfaceCount() const { return static_cast<int>(surfaces_.size()); }
+    int patchCount() const { return static_cast<int>(patches_.size()); }
+    const gpu::GpuSurface& surface(int index) const { return surfaces_[static_cast<size_t>(index)]; }
+    const std::vector<gpu::GpuPatch>& patches() const { return patches_; }
+
+    VkDescriptorSetLayout setLayout() const { return setLayout_.get(); }
+    VkDescriptorSet descriptorSet() const { return descriptorSet_; }
+    // A barrier making uploads visible to shader reads at `stages`; record before using the model.
+    static void recordUploadBarrier(VkCommandBuffer cmd, VkPipelineStageFlags stages);
+
+private:
+    explicit GpuModel(Context& context) : context_(context) {}
+
+    Context& context_;
+    std::vector<gpu::GpuSurface> surfaces_;
+    std::vector<gpu::GpuPatch> patches_;
+    Buffer surfaceBuffer_, controlBuffer_, knotBuffer_, patchBuffer_;
+    vk::UniqueDescriptorSetLayout setLayout_;
+    vk::UniqueDescriptorPool pool_;
+    VkDescriptorSet descriptorSet_ = VK_NULL_HANDLE;
+};
+
+// Shared by the evaluators: a shader module from embedded SPIR-V, and a descriptor-set layout of
+// `count` storage buffers at bindings 0..count-1 visible to `stages`.
+vk::UniqueShaderModule createShaderModule(VkDevice device, std::span<const uint32_t> code);
+vk::UniqueDescriptorSetLayout createStorageSetLayout(VkDevice device, uint32_t count, VkShaderStageFlags stages);
+// Points binding b of `set` at buffers[b], b = 0..count-1.
+void writeStorageSet(VkDevice device, VkDescriptorSet set, std::span<const Buffer* const> buffers);
+
+}  // namespace mf
