@@ -115,6 +115,8 @@ int runDetect(CommandArgs args) {
     detect::DetectorConfig config;
     parser.flag("normalise-luminance", "apply the document's luminance normalisation (eq. 4.1; off by default)",
                 &config.luminance.enabled);
+    parser.flag("multi-scale", "search eye pairs under several face-width hypotheses where the candidate-sized "
+                "search finds none (off by default)", &config.eyes.multiScale);
     if (auto code = parser.parse(args)) return *code;
 
     Result<cv::Mat> photo = detect::loadImage(image);
@@ -165,6 +167,8 @@ int runDetectEval(CommandArgs args) {
     detect::DetectorConfig config;
     parser.flag("normalise-luminance", "apply the document's luminance normalisation (eq. 4.1; off by default)",
                 &config.luminance.enabled);
+    parser.flag("multi-scale", "search eye pairs under several face-width hypotheses where the candidate-sized "
+                "search finds none (off by default)", &config.eyes.multiScale);
     if (auto code = parser.parse(args)) return *code;
     int repeats = 3;
     try {
@@ -201,7 +205,7 @@ int runDetectEval(CommandArgs args) {
     if (json) {
         JsonWriter w;
         w.beginObject().key("method").value("skin-colour + eye pair (chapter 4)").key("threads").value(1);
-        w.key("repeats").value(repeats).key("luminance_normalisation").value(config.luminance.enabled);
+        w.key("repeats").value(repeats).key("luminance_normalisation").value(config.luminance.enabled).key("multi_scale").value(config.eyes.multiScale);
         writeSummary(w, (*results)[0]);
         if (results->size() > 1) {
             w.key("baseline").beginObject().key("name").value("haar").key("cascade").value(haarPath);

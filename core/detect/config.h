@@ -62,6 +62,20 @@ struct EyeConfig {
     double patchRadiusFraction = 0.12;  // rule 5: patch radius 20 px, scaled: fraction of width
     double minCorrelation = 0.5;   // rule 5, eq. 4.9
     bool mirrorSecondEye = true;   // compare one eye with the mirror image of the other (ours)
+
+    // Multi-scale search (ours, README "Scale"): a skin region is often wider than the face in it
+    // (faces merged with background or with each other), so rule 4's "face width" is taken as a
+    // hypothesis F = region width, /scaleStep, ... down to minFaceWidth, the crop is resampled so
+    // that F becomes canonicalWidth, and rules 1-5 are applied to the face box implied by each
+    // eye pair (eq. 4.12) instead of to the whole region. Every pair that passes gives a face;
+    // overlapping ones are resolved by their correlation (duplicateIoU). Used only for candidates
+    // where the document's single hypothesis (the candidate is the face) finds no pair. Off by
+    // default: the document's one scale, one pair per candidate.
+    bool multiScale = false;  // measured: +1 hit, +7 false positives on faces-dev (README)
+    double scaleStep = 1.5;
+    int minFaceWidth = 40;           // px of the input image (Haar's minSize is 20)
+    int maxCanonicalPixels = 250000; // bounds the cost of a hypothesis far smaller than the region
+    double minFaceSkin = 0.55;       // the implied face box must be at least this fraction skin
 };
 
 // The face box around the eye pair, eq. 4.12's distances d1..d4 as multiples of the eye distance.

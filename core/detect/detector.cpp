@@ -70,15 +70,20 @@ Result<std::vector<Face>> detectFaces(const cv::Mat& bgr, const DetectorConfig& 
                                        cvRound(c.box.width / scale), cvRound(c.box.height / scale)) & imageRect;
         if (full.width < 4 || full.height < 4) continue;
         EyeDebug eyeDebug;
-        const auto eyes = findEyePair(grey(full), c.mask, config.eyes, debug ? &eyeDebug : nullptr);
+        std::vector<EyePair> pairs;
+        if (auto eyes = findEyePair(grey(full), c.mask, config.eyes, debug ? &eyeDebug : nullptr)) {
+            pairs.push_back(*eyes);  // the document's single hypothesis: the candidate is the face
+        } else if (config.eyes.multiScale) {
+            pairs = findEyePairs(grey(full), c.mask, config.eyes, config.box);
+        }
         if (debug && !eyeDebug.blocks.empty()) {
             cv::Mat blocks;
             cv::resize(eyeDebug.blocks, blocks, c.box.size(), 0, 0, cv::INTER_NEAREST);
             debug->eyes(c.box).setTo(255, blocks);
         }
-        if (!eyes) continue;
         const cv::Point2f offset(static_cast<float>(full.x), static_cast<float>(full.y));
-        faces.push_back(faceFromEyes(eyes->left + offset, eyes->right + offset, config.box, eyes->similarity));
+        for (const EyePair& eyes : pairs)
+            faces.push_back(faceFromEyes(eyes.left + offset, eyes.right + offset, config.box, eyes.similarity));
     }
     return dropDuplicates(std::move(faces), config.duplicateIoU);
 }

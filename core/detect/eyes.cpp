@@ -1,5 +1,7 @@
 #include "core/detect/eyes.h"
 
+#include "core/detect/face_box.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -152,6 +154,86 @@ std::optional<EyePair> findEyePair(const cv::Mat& grey, const cv::Mat& mask, con
         best->right *= back;
     }
     return best;
+}
+
+std::vector<EyePair> findEyePairs(const cv::Mat& grey, const cv::Mat& mask, const EyeConfig& config,
+                                  const FaceBoxConfig& boxConfig, EyeDebug* debug) {
+    std::vector<EyePair> found;
+    if (grey.empty() || grey.cols < 4 || grey.rows < 4 || mask.empty()) return found;
+    const double canonical = config.canonicalWidth;
+    const int patchRadius = std::max(2, static_cast<int>(std::lround(config.patchRadiusFraction * canonical)));
+    const double maxTilt = std::tan(config.maxTiltDegrees * std::numbers::pi / 180.0);
+    const double minFace = std::max(4.0, static_cast<double>(config.minFaceWidth));
+    const double step = std::max(1.05, config.scaleStep);
+    for (double faceWidth = grey.cols; faceWidth >= minFace; faceWidth /= step) {
+        // Resample so that the hypothesised face width becomes the canonical width.
+        const double scale = canonical / faceWidth;
+        const cv::Size size(std::max(4, static_cast<int>(std::lround(grey.cols * scale))),
+                            std::max(4, static_cast<int>(std::lround(grey.rows * scale))));
+        if (size.area() > config.maxCanonicalPixels) break;
+        cv::Mat face, region;
+        cv::resize(grey, face, size, 0, 0, scale < 1.0 ? cv::INTER_AREA : cv::INTER_LINEAR);
+        cv::resize(mask, region, size, 0, 0, cv::INTER_NEAREST);
+        if (config.equalise) cv::equalizeHist(face, face);
+
+        cv::Mat valley = valleyImage(face, config.valleyCloseRadius);  // eq. 4.7
+        cv::Mat inner;
+        cv::erode(region, inner, disk(2), {-1, -1}, 1, cv::BORDER_CONSTANT, 0);
+        valley.setTo(0, inner == 0);
+        const double threshold = valleyThreshold(valley, inner, config.valleyFraction, config.minValley);
+        cv::Mat binary = valley > threshold;
+        cv::morphologyEx(binary, binary, cv::MORPH_CLOSE, disk(config.blockCloseRadius));
+        if (debug && faceWidth == grey.cols) debug->blocks = binary.clone();
+
+        // Rules 2 (area) and 3 (eccentricity) per block; the face's area is about canonical^2.
+        cv::Mat labels, stats, centroids;
+        const int count = cv::connectedComponentsWithStats(binary, labels, stats, centroids, 8, CV_32S);
+        std::vector<Block> blocks;
+        const double faceArea = canonical * canonical;
+        for (int i = 1; i < count; ++i) {
+            const double area = stats.at<int>(i, cv::CC_STAT_AREA);
+            if (area < config.minAreaRatio * faceArea || area > config.maxAreaRatio * faceArea) continue;
+            const cv::Rect b(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
+                             stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
+            const cv::Moments m = cv::moments(labels(b) == i, true);
+            if (eccentricity(m) > config.maxEccentricity) continue;
+            blocks.push_back({cv::Point2f(b.x + static_cast<float>(m.m10 / m.m00), b.y + static_cast<float>(m.m01 / m.m00)), area});
+        }
+        if (debug) debug->blocksKept += static_cast<int>(blocks.size());
+
+        cv::Mat rowSums;  // rule 1 is evaluated inside each implied face box
+        const cv::Rect all(0, 0, size.width, size.height);
+        for (size_t i = 0; i < blocks.size(); ++i)
+            for (size_t j = i + 1; j < blocks.size(); ++j) {
+                const Block& a = blocks[i].centre.x <= blocks[j].centre.x ? blocks[i] : blocks[j];
+                const Block& b = &a == &blocks[i] ? blocks[j] : blocks[i];
+                if (std::min(a.area, b.area) < config.minAreaSimilarity * std::max(a.area, b.area)) continue;  // rule 3
+                const cv::Point2f d = b.centre - a.centre;
+                const double distance = std::hypot(d.x, d.y);
+                if (distance < config.minDistance * canonical || distance > config.maxDistance * canonical) continue;  // rule 4
+                if (std::abs(d.y) > maxTilt * d.x) continue;
+                // The face this pair implies (eq. 4.12) must be skin and lie mostly in the crop.
+                const cv::Rect2d implied = faceFromEyes(a.centre, b.centre, boxConfig, 0.0).boundingBox();
+                const cv::Rect boxPx = cv::Rect(cvFloor(implied.x), cvFloor(implied.y), cvCeil(implied.width), cvCeil(implied.height));
+                const cv::Rect inside = boxPx & all;
+                if (inside.area() < 0.5 * boxPx.area() || inside.height < 4) continue;
+                if (cv::countNonZero(region(inside)) < config.minFaceSkin * boxPx.area()) continue;
+                // Rule 1: the eye row is near the peak of the valley projection in the box's upper part.
+                const int upperRows = std::max(2, static_cast<int>(config.upperFraction * inside.height));
+                const int first = static_cast<int>(config.skipTopFraction * inside.height);
+                if (first + 1 >= upperRows) continue;
+                const cv::Rect upper(inside.x, inside.y, inside.width, upperRows);
+                const int peakRow = upper.y + projectionPeakRow(valley(upper), first, upperRows);
+                const double eyeRow = 0.5 * (a.centre.y + b.centre.y);
+                if (std::abs(eyeRow - peakRow) > config.peakTolerance * boxPx.height) continue;
+                const double r = patchCorrelation(face, a.centre, b.centre, patchRadius, config.mirrorSecondEye);  // rule 5
+                if (debug) debug->pairsTested++, debug->bestCorrelation = std::max(debug->bestCorrelation, r);
+                if (r <= config.minCorrelation) continue;
+                const float back = static_cast<float>(1.0 / scale);
+                found.push_back(EyePair{a.centre * back, b.centre * back, r});
+            }
+    }
+    return found;
 }
 
 }  // namespace mf::detect

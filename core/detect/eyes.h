@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include <optional>
+#include <vector>
 
 namespace mf::detect {
 
@@ -38,5 +39,12 @@ struct EyeDebug {
 // resolution with the same aspect; it is resampled with the crop).
 std::optional<EyePair> findEyePair(const cv::Mat& grey, const cv::Mat& mask, const EyeConfig& config,
                                    EyeDebug* debug = nullptr);
+
+// The multi-scale search (EyeConfig::multiScale): every eye pair found in the candidate under the
+// face-width hypotheses region width, /scaleStep, ... (>= minFaceWidth), each checked against the
+// face box it implies (eq. 4.12 with `box`): skin fraction, rule 1 within the box, rules 2-5.
+// Positions are in the crop's pixels; several pairs may describe the same face.
+std::vector<EyePair> findEyePairs(const cv::Mat& grey, const cv::Mat& mask, const EyeConfig& config,
+                                  const FaceBoxConfig& box, EyeDebug* debug = nullptr);
 
 }  // namespace mf::detect

@@ -40,7 +40,7 @@ TEST_CASE("faces-dev: detection figures against the Haar baseline", "[detect][de
                  << viola.faces << " FP " << viola.falsePositives);
     CHECK(mine.images == 12);
     CHECK(mine.faces == 28);
-    // Measured: 6/28 hits, 0 false positives (README). The targets of issue 6 are not reached.
+    // Measured: 6/28 hits, 1 false positive (README). The targets of issue 6 are not reached.
     CHECK(mine.hits >= 5);
     CHECK(mine.falsePositives <= 2);
     // The scoring reproduces faces-dev/BASELINE.md for the Haar cascade (24/28, 3 false positives).

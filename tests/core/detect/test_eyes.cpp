@@ -5,6 +5,8 @@
 #include <catch2/catch.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+
 using namespace mf::detect;
 
 TEST_CASE("the valley image (eq. 4.7) is bright on small dark features only", "[detect][eyes]") {
@@ -52,4 +54,28 @@ TEST_CASE("findEyePair finds nothing in a blank candidate", "[detect][eyes]") {
     const cv::Mat grey(100, 80, CV_8U, cv::Scalar(160)), mask(100, 80, CV_8U, cv::Scalar(255));
     CHECK_FALSE(findEyePair(grey, mask, EyeConfig{}));
     CHECK_FALSE(findEyePair(cv::Mat(), cv::Mat(), EyeConfig{}));
+}
+
+TEST_CASE("findEyePairs finds the eyes of a face inside a skin region much wider than the face", "[detect][eyes]") {
+    // The synthetic face's crop, padded left and right with skin: the candidate is 3x the face's
+    // width, so rule 4 measured against the candidate width rejects the true pair.
+    const test::SyntheticFace face = test::makeSyntheticFace();
+    const cv::Rect box(90, 80, 121, 161);
+    cv::Mat crop;
+    cv::copyMakeBorder(face.image(box), crop, 0, 0, 121, 121, cv::BORDER_CONSTANT, test::kSkinBgr);
+    cv::Mat grey, mask(crop.size(), CV_8U, cv::Scalar(255));
+    cv::cvtColor(crop, grey, cv::COLOR_BGR2GRAY);
+    mask(cv::Rect(121, 0, 121, 161)).setTo(0);  // the filled skin region: ellipse plus padding
+    cv::ellipse(mask, {121 + 60, 80}, {60, 80}, 0, 0, 360, 255, cv::FILLED);
+    const cv::Point2f offset(box.x - 121.0f, static_cast<float>(box.y));
+    CHECK_FALSE(findEyePair(grey, mask, EyeConfig{}));
+    const auto pairs = findEyePairs(grey, mask, EyeConfig{}, FaceBoxConfig{});
+    REQUIRE_FALSE(pairs.empty());
+    // The true pair is among the pairs found. (The two halves of the symmetric mouth pass too, with
+    // a higher mirrored correlation: a known weakness of the search, README.)
+    const bool eyesFound = std::any_of(pairs.begin(), pairs.end(), [&](const EyePair& p) {
+        return cv::norm(p.left + offset - face.leftEye) < 2.5 && cv::norm(p.right + offset - face.rightEye) < 2.5;
+    });
+    CHECK(eyesFound);
+    CHECK(findEyePairs(cv::Mat(100, 240, CV_8U, cv::Scalar(160)), mask(cv::Rect(0, 0, 240, 100)), EyeConfig{}, FaceBoxConfig{}).empty());
 }
