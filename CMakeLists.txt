@@ -17,6 +17,7 @@ endif()
 
 find_package(glm REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
 find_package(Catch2 REQUIRED)
 

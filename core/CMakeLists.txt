@@ -1,12 +1,17 @@
 # core: no Vulkan, no window. NURBS math, file formats, fitting.
 add_library(mimicface_core STATIC
   io/atomic_file.cpp
+  io/png_writer.cpp
   io/point_list.cpp
-  io/zcm_writer.cpp
+  io/model_text.cpp
+  io/zcm.cpp
+  io/zsm.cpp
+  model/face_model.cpp
+  model/feature_ids.cpp
   nurbs/interpolate.cpp
 )
 target_include_directories(mimicface_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mimicface_core PUBLIC glm::glm Threads::Threads)
+target_link_libraries(mimicface_core PUBLIC glm::glm Threads::Threads PRIVATE ZLIB::ZLIB)
 
 # core/detect is the only part of core that links OpenCV.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/detect/CMakeLists.txt)

@@ -8,6 +8,7 @@ target_link_libraries(mimicface_cli PUBLIC glm::glm)
 add_executable(mimicface
   main.cpp
   cmd_fit_curve.cpp
+  cmd_check.cpp
   cmd_bench.cpp
 )
 target_link_libraries(mimicface PRIVATE mimicface_core mimicface_cli)

@@ -1,7 +1,7 @@
 // mimicface fit-curve: reverse computation of one cubic NURBS curve through data points.
 
 #include "core/io/point_list.h"
-#include "core/io/zcm_writer.h"
+#include "core/io/zcm.h"
 #include "core/nurbs/interpolate.h"
 #include "ui/cli/args.h"
 #include "ui/cli/json.h"
@@ -89,9 +89,8 @@ int runFitCurve(CommandArgs args) {
         return 1;
     }
     if (!zcmPath.empty()) {
-        const CurveFeatureRecord record{0, "fitted curve", fit->curve};
-        if (Status s = writeZcm(zcmPath, std::span(&record, 1), 1, "MimicFace curve fitted through " + pointsPath);
-            !s) {
+        const CurveModel model{{"MimicFace curve fitted through " + pointsPath}, {{CurveFeatureID{0}, "fitted curve", fit->curve}}};
+        if (Status s = writeZcm(zcmPath, model); !s) {
             std::fprintf(stderr, "mimicface fit-curve: %s\n", s.message().c_str());
             return 1;
         }

@@ -10,6 +10,7 @@ namespace mf::cli {
 using CommandArgs = std::span<const std::string>;
 
 int runFitCurve(CommandArgs args);
+int runCheck(CommandArgs args);
 int runBench(CommandArgs args);
 int runDetect(CommandArgs args);
 int runDetectEval(CommandArgs args);

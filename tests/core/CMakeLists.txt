@@ -11,12 +11,26 @@ add_executable(core_tests
   nurbs/test_banded_solver.cpp
   nurbs/test_interpolate.cpp
   io/test_atomic_file.cpp
+  io/test_png_writer.cpp
   io/test_point_list.cpp
-  io/test_zcm_writer.cpp
+  io/test_model_text.cpp
+  io/test_zcm.cpp
+  io/test_zsm.cpp
+  io/test_malformed_corpus.cpp
+  model/test_feature_ids.cpp
+  model/test_face_model.cpp
 )
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(core_tests PRIVATE mimicface_core Catch2::Catch2WithMain)
+target_link_libraries(core_tests PRIVATE mimicface_core ZLIB::ZLIB Catch2::Catch2WithMain)
+# The malformed ZCM/ZSM files and their expected errors (io/corpus/MANIFEST).
+target_compile_definitions(core_tests PRIVATE MIMICFACE_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/io/corpus")
 catch_discover_tests(core_tests)
+
+# libFuzzer target for the ZCM and ZSM readers: clang only, off by default (tests/fuzz/README.md).
+option(MIMICFACE_FUZZ "Build the libFuzzer target fuzz_zcm_zsm (needs clang)" OFF)
+if(MIMICFACE_FUZZ)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fuzz ${CMAKE_BINARY_DIR}/tests/fuzz)
+endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/detect/CMakeLists.txt)
   add_subdirectory(detect)

@@ -46,3 +46,17 @@ mimicface_cli_test(NAME bench.bad-grid EXIT 2 MATCH "--grid: 1 is outside" COMMA
 mimicface_cli_test(NAME bench.cpu-eval EXIT 0 MATCH "\"positions_float_pts_per_s\":[0-9]"
                    COMMAND bench cpu-eval --grid 32 --json)
 mimicface_cli_test(NAME bench.fit EXIT 0 MATCH "\"fit_34_curves_ms\":[0-9]" COMMAND bench fit --json)
+
+# mimicface check (ZCM/ZSM validation, issue 3): valid files exit 0, malformed ones 1 with their errors.
+set(io_data ${PROJECT_SOURCE_DIR}/tests/core/io/data)
+set(io_corpus ${PROJECT_SOURCE_DIR}/tests/core/io/corpus)
+mimicface_cli_test(NAME check.valid-zcm EXIT 0 MATCH "valid ZCM curve model, 1 curve.curve 0 .line.: degree 3, 4 control points, 8 knots"
+                   COMMAND check ${io_data}/valid_curve.zcm)
+mimicface_cli_test(NAME check.valid-zsm EXIT 0 MATCH "valid ZSM surface model, 1 surface.surface 0 .patch.: degree 1 x 1, 2 x 2 control points"
+                   COMMAND check ${io_data}/valid_surface.zsm)
+mimicface_cli_test(NAME check.malformed-zsm EXIT 1 MATCH "zsm_point_outside_net.zsm:22: surface 0 control point .2,0. is outside the 2 x 2 net"
+                   COMMAND check ${io_corpus}/zsm_point_outside_net.zsm)
+mimicface_cli_test(NAME check.malformed-zcm EXIT 1 MATCH "zcm_hostile_point_count.zcm:4: curve 0 control point count 999999999 is over"
+                   COMMAND check ${io_corpus}/zcm_hostile_point_count.zcm)
+mimicface_cli_test(NAME check.missing-file EXIT 1 MATCH "/no/such/face.zsm: no such file" COMMAND check /no/such/face.zsm)
+mimicface_cli_test(NAME check.no-file EXIT 2 MATCH "missing FILE" COMMAND check)

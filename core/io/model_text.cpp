@@ -1,0 +1,200 @@
+#include "core/io/model_text.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+namespace mf::modeltext {
+
+std::string supportedOrders() {
+    return "orders 2 to " + std::to_string(kMaxOrder) + " (degree 1 to " + std::to_string(kMaxDegree) +
+           ") are supported";
+}
+
+void ErrorList::add(int line, const std::string& message) {
+    if (++total_ > kMaxReportedErrors) return;
+    std::string where = fileName_ + ":";
+    if (line > 0) where += std::to_string(line) + ":";
+    messages_.push_back(where + " " + message);
+}
+
+Error ErrorList::error() const {
+    std::string text;
+    for (const std::string& m : messages_) {
+        if (!text.empty()) text += '\n';
+        text += m;
+    }
+    if (total_ > messages_.size())
+        text += "\n" + fileName_ + ": " + std::to_string(total_ - messages_.size()) + " more errors not shown";
+    return Error{text};
+}
+
+namespace {
+constexpr std::string_view kBlanks = " \t\f\v";
+}
+
+std::optional<std::string_view> Fields::word(const std::string& what) {
+    const size_t start = rest_.find_first_not_of(kBlanks);
+    if (start == std::string_view::npos) {
+        errors_.add(line_, "the line ends before " + what);
+        return std::nullopt;
+    }
+    rest_.remove_prefix(start);
+    const size_t end = std::min(rest_.find_first_of(kBlanks), rest_.size());
+    const std::string_view w = rest_.substr(0, end);
+    rest_.remove_prefix(end);
+    return w;
+}
+
+std::optional<int> Fields::integer(const std::string& what, int min, int max) {
+    const auto w = word(what);
+    if (!w) return std::nullopt;
+    long long value = 0;
+    auto [end, ec] = std::from_chars(w->data(), w->data() + w->size(), value);
+    if (end != w->data() + w->size() || (ec != std::errc() && ec != std::errc::result_out_of_range)) {
+        errors_.add(line_, what + " '" + std::string(*w) + "' is not an integer");
+        return std::nullopt;
+    }
+    if (ec != std::errc() || value < min || value > max) {
+        errors_.add(line_, what + " " + std::string(*w) + " is outside " + std::to_string(min) + ".." + std::to_string(max));
+        return std::nullopt;
+    }
+    return static_cast<int>(value);
+}
+
+std::optional<int> Fields::count(const std::string& what, int max) {
+    const auto w = word(what);
+    if (!w) return std::nullopt;
+    long long value = 0;
+    auto [end, ec] = std::from_chars(w->data(), w->data() + w->size(), value);
+    if (end != w->data() + w->size() || (ec != std::errc() && ec != std::errc::result_out_of_range)) {
+        errors_.add(line_, what + " '" + std::string(*w) + "' is not an integer");
+        return std::nullopt;
+    }
+    if (ec != std::errc() || value > max) {
+        errors_.add(line_, what + " " + std::string(*w) + " is over the reader's limit of " + std::to_string(max));
+        return std::nullopt;
+    }
+    if (value < 1) {
+        errors_.add(line_, what + " is " + std::string(*w) + ": it must be at least 1");
+        return std::nullopt;
+    }
+    return static_cast<int>(value);
+}
+
+std::optional<double> Fields::number(const std::string& what) {
+    auto w = word(what);
+    if (!w) return std::nullopt;
+    std::string_view digits = *w;
+    if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-') digits.remove_prefix(1);  // from_chars rejects '+'
+    double value = 0;
+    auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (end != digits.data() + digits.size() || (ec != std::errc() && ec != std::errc::result_out_of_range)) {
+        errors_.add(line_, what + " '" + std::string(*w) + "' is not a number");
+        return std::nullopt;
+    }
+    if (ec != std::errc() || !std::isfinite(value)) {
+        errors_.add(line_, what + " '" + std::string(*w) + "' is not a finite number");
+        return std::nullopt;
+    }
+    return value;
+}
+
+bool Fields::more() const { return rest_.find_first_not_of(kBlanks) != std::string_view::npos; }
+
+std::string Fields::rest() {
+    const size_t start = rest_.find_first_not_of(kBlanks);
+    if (start == std::string_view::npos) return {};
+    const size_t end = rest_.find_last_not_of(kBlanks);
+    std::string text(rest_.substr(start, end - start + 1));
+    rest_ = {};
+    return text;
+}
+
+bool Fields::finish() {
+    if (!more()) return true;
+    errors_.add(line_, "unexpected '" + rest() + "' at the end of the line");
+    return false;
+}
+
+void declare(Declared& d, int value, int line, const std::string& what, ErrorList& errors) {
+    if (d.given()) {
+        errors.add(line, what + " is given twice (first on line " + std::to_string(d.line) + ")");
+        return;
+    }
+    d = Declared{value, line};
+}
+
+namespace {
+std::string indexText(const EntryNames& names, long long row, long long col) {
+    if (!names.grid) return std::to_string(row);
+    std::string text = "(";  // appended piecewise: GCC 12 misreports `"(" + std::to_string(...)` (-Wrestrict)
+    text.append(std::to_string(row)).append(",").append(std::to_string(col)).append(")");
+    return text;
+}
+}  // namespace
+
+std::optional<std::vector<std::array<double, 4>>> placeEntries(std::vector<Entry> entries, int rows, int cols,
+                                                               int declaredLine, const EntryNames& names,
+                                                               ErrorList& errors) {
+    const std::string prefix = names.owner + " " + names.item + " ";
+    bool ok = true;
+    std::erase_if(entries, [&](const Entry& e) {
+        if (e.row < rows && e.col < cols) return false;
+        const std::string range = names.grid ? "the " + std::to_string(rows) + " x " + std::to_string(cols) + " net"
+                                             : "0.." + std::to_string(rows - 1);
+        errors.add(e.line, prefix + indexText(names, e.row, e.col) + " is outside " + range);
+        ok = false;
+        return true;
+    });
+    // Sorting by index (then line) puts duplicates side by side and shows the gaps; stable, so
+    // the first occurrence is the one kept.
+    std::stable_sort(entries.begin(), entries.end(),
+                     [](const Entry& a, const Entry& b) { return a.row != b.row ? a.row < b.row : a.col < b.col; });
+    const long long size = static_cast<long long>(rows) * cols;
+    long long expected = 0, missing = 0, firstMissing = -1;
+    for (size_t i = 0; i < entries.size(); ++i) {
+        const Entry& e = entries[i];
+        const long long index = static_cast<long long>(e.row) * cols + e.col;
+        if (index < expected) {
+            errors.add(e.line, prefix + indexText(names, e.row, e.col) + " is given twice (first on line " +
+                                   std::to_string(entries[i - 1].line) + ")");
+            ok = false;
+            continue;
+        }
+        if (index > expected && firstMissing < 0) firstMissing = expected;
+        missing += index - expected;
+        expected = index + 1;
+    }
+    if (expected < size && firstMissing < 0) firstMissing = expected;
+    missing += size - expected;
+    if (missing > 0) {
+        std::string message = prefix + indexText(names, firstMissing / cols, firstMissing % cols) + " is missing";
+        if (missing > 1) message += " (" + std::to_string(missing) + " of " + std::to_string(size) + " are missing)";
+        errors.add(declaredLine, message);
+        ok = false;
+    }
+    if (!ok) return std::nullopt;
+    std::vector<std::array<double, 4>> values;
+    values.reserve(entries.size());  // == rows * cols here: only entries that were read
+    for (const Entry& e : entries) values.push_back(e.value);
+    return values;
+}
+
+void reportMissingFeatures(const std::vector<int>& missing, int count, const std::string& kind, char tag,
+                           int headerLine, ErrorList& errors) {
+    if (missing.empty()) return;
+    std::string message = "the header declares " + std::to_string(count) + " " + kind + "s, but " + kind + " " +
+                          std::to_string(missing.front()) + " has no '" + std::string(1, tag) + " " +
+                          std::to_string(missing.front()) + " DESCRIPTION' line";
+    if (missing.size() > 1) message += " (" + std::to_string(missing.size()) + " " + kind + "s have none)";
+    errors.add(headerLine, message);
+}
+
+std::string commentLines(const std::vector<std::string>& comments) {
+    std::string text;
+    for (const std::string& c : comments) text += "# " + c + "\n";
+    return text;
+}
+
+}  // namespace mf::modeltext
