@@ -1,11 +1,16 @@
 # engine: Vulkan. Device and resources, GPU evaluators, (next) renderer and picking.
 add_library(mimicface_engine STATIC
   buffer.cpp
+  camera.cpp
   compute_evaluator.cpp
   context.cpp
   device_selection.cpp
   gpu_model.cpp
+  headless_render.cpp
+  image.cpp
   memory.cpp
+  offscreen_target.cpp
+  surface_renderer.cpp
   vk/check.cpp
 )
 target_include_directories(mimicface_engine PUBLIC ${PROJECT_SOURCE_DIR})

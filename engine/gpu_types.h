@@ -18,4 +18,7 @@ static_assert(offsetof(GpuSurface, patchesV) == 36);
 static_assert(sizeof(GpuPatch) == 16);
 static_assert(sizeof(GpuVertex) == 32);
 static_assert(offsetof(GpuVertex, normal) == 16);
+static_assert(sizeof(GpuFrame) == 176);
+static_assert(offsetof(GpuFrame, eye) == 64);
+static_assert(offsetof(GpuFrame, material) == 160);
 }  // namespace mf::gpu

@@ -38,3 +38,9 @@ mimicface_add_shader(SOURCE basis_check.comp)
 mimicface_add_shader(SOURCE basis_check.comp NAME basis_check_double_comp DEFINES MF_CHECK_DOUBLE)
 # The compute evaluator: every surface on a parameter grid.
 mimicface_add_shader(SOURCE evaluate_grid.comp)
+# The tessellation renderer (and the evaluation stage with vertex capture for parity tests).
+mimicface_add_shader(SOURCE surface.vert)
+mimicface_add_shader(SOURCE surface.tesc)
+mimicface_add_shader(SOURCE surface.tese)
+mimicface_add_shader(SOURCE surface.tese NAME surface_capture_tese DEFINES MF_CAPTURE)
+mimicface_add_shader(SOURCE surface.frag)

@@ -1,0 +1,69 @@
+#pragma once
+// Draws a GpuModel's surfaces with the tessellation pipeline: one patch per knot span
+// (shaders/surface.vert, .tesc, .tese, .frag), fixed or adaptive (screen-space edge length)
+// levels, Blinn-Phong lighting, optional wireframe in the fragment shader. Draws are split so that
+// none produces more than 65,535 evaluation-shader vertices, beyond which lavapipe renders wrongly
+// and far slower. With capture on, the evaluation stage also writes its vertices to a buffer
+// (fixed level only), for parity tests.
+
+#include "engine/camera.h"
+#include "engine/gpu_model.h"
+
+#include <glm/vec3.hpp>
+
+namespace mf {
+
+struct Tessellation {
+    int fixedLevel = 16;              // 1..64; 0 selects adaptive
+    float targetEdgePixels = 16.0f;   // adaptive: wanted screen length of a tessellated edge
+    int maxLevel = 64;                // adaptive: upper bound
+};
+
+struct Lighting {
+    glm::vec3 direction{0.4f, 0.5f, 1.0f};  // towards the light
+    glm::vec3 colour{1.0f};
+    float ambient = 0.18f, diffuse = 0.85f, specular = 0.25f, shininess = 32.0f;
+    glm::vec3 surfaceColour{0.80f, 0.56f, 0.45f};  // linear RGB (a skin tone)
+};
+
+struct FrameSettings {
+    Camera camera;
+    VkExtent2D viewport{};
+    Tessellation tessellation;
+    Lighting lighting;
+    float wireframePixels = 0.0f;  // 0: no wireframe
+};
+
+class SurfaceRenderer {
+public:
+    static Result<std::unique_ptr<SurfaceRenderer>> create(Context& context, const GpuModel& model,
+                                                           VkRenderPass renderPass, VkSampleCountFlagBits samples,
+                                                           bool capture = false);
+
+    // Writes the frame's uniforms; call outside the render pass, before record(), with the GPU
+    // no longer using the previous frame's uniforms.
+    void update(const FrameSettings& settings);
+    // Records the draws inside the render pass.
+    void record(VkCommandBuffer cmd) const;
+
+    // Vertices captured by the last frame (capture on, fixed level L): (L+1)^2 per patch.
+    std::vector<gpu::GpuVertex> capturedVertices() const;
+    int patchesPerDraw() const { return patchesPerDraw_; }
+
+private:
+    SurfaceRenderer(Context& context, const GpuModel& model) : context_(context), model_(model) {}
+
+    Context& context_;
+    const GpuModel& model_;
+    bool capture_ = false;
+    int patchesPerDraw_ = 1;
+    int captureLevel_ = 0;
+    Buffer frameBuffer_, captureBuffer_;
+    vk::UniqueDescriptorSetLayout frameLayout_;
+    vk::UniqueDescriptorPool pool_;
+    VkDescriptorSet frameSet_ = VK_NULL_HANDLE;
+    vk::UniquePipelineLayout pipelineLayout_;
+    vk::UniquePipeline pipeline_;
+};
+
+}  // namespace mf

@@ -1,0 +1,29 @@
+#pragma once
+// Comparing GPU-evaluated vertices with the CPU double reference.
+
+#include "core/nurbs/surface.h"
+#include "engine/gpu_types.h"
+
+#include <span>
+#include <vector>
+
+namespace mf::test {
+
+struct SurfaceSample {
+    int surface;
+    double u, v;
+};
+
+struct Parity {
+    double maxPositionError = 0;  // relative to the bounding-box diagonal of the reference points
+    double maxNormalDegrees = 0;
+};
+
+// vertices[k] is the GPU's evaluation of samples[k].
+Parity compareWithReference(const std::vector<Surface<double>>& surfaces, const std::vector<SurfaceSample>& samples,
+                            std::span<const gpu::GpuVertex> vertices);
+
+// The parameter i of count spread uniformly over [start, end], exact at the end.
+double gridParameter(double start, double end, int i, int count);
+
+}  // namespace mf::test
