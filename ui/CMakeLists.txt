@@ -10,8 +10,11 @@ add_executable(mimicface
   cmd_fit_curve.cpp
   cmd_check.cpp
   cmd_bench.cpp
+  cmd_build_generic.cpp
+  cmd_render.cpp
 )
-target_link_libraries(mimicface PRIVATE mimicface_core mimicface_cli)
+target_link_libraries(mimicface PRIVATE mimicface_core mimicface_engine mimicface_cli)
+target_compile_definitions(mimicface PRIVATE MIMICFACE_GENERIC_FACE_ZSM="${PROJECT_SOURCE_DIR}/assets/generic_face.zsm")
 
 # Face detection subcommands (core/detect, issue 6).
 target_sources(mimicface PRIVATE cmd_detect.cpp)

@@ -12,7 +12,9 @@ using CommandArgs = std::span<const std::string>;
 int runFitCurve(CommandArgs args);
 int runCheck(CommandArgs args);
 int runBench(CommandArgs args);
+int runRender(CommandArgs args);
 int runDetect(CommandArgs args);
 int runDetectEval(CommandArgs args);
+int runBuildGeneric(CommandArgs args);
 
 }  // namespace mf::cli

@@ -17,8 +17,10 @@ struct Command {
 
 constexpr Command kCommands[] = {
     {"fit-curve", "Fit a cubic NURBS curve through data points (reverse computation)", mf::cli::runFitCurve},
+    {"build-generic", "Build the generic face (ZCM curves) from a scan and its segmentation", mf::cli::runBuildGeneric},
     {"check", "Validate a ZCM curve model or ZSM surface model file", mf::cli::runCheck},
     {"bench", "Run a benchmark and print its figures (cpu-eval, fit)", mf::cli::runBench},
+    {"render", "Render a surface model headless to a PNG (Vulkan tessellation)", mf::cli::runRender},
     {"detect", "Detect faces in a colour photo (skin colour + eye pair, chapter 4)", mf::cli::runDetect},
     {"detect-eval", "Evaluate face detection on an annotated photo set, optionally against Haar", mf::cli::runDetectEval},
 };

@@ -60,3 +60,14 @@ mimicface_cli_test(NAME check.malformed-zcm EXIT 1 MATCH "zcm_hostile_point_coun
                    COMMAND check ${io_corpus}/zcm_hostile_point_count.zcm)
 mimicface_cli_test(NAME check.missing-file EXIT 1 MATCH "/no/such/face.zsm: no such file" COMMAND check /no/such/face.zsm)
 mimicface_cli_test(NAME check.no-file EXIT 2 MATCH "missing FILE" COMMAND check)
+mimicface_cli_test(NAME render.patch EXIT 0 MATCH "device: .*validation: 0 errors.*render_patch.png"
+                   COMMAND render ${PROJECT_SOURCE_DIR}/tests/core/io/data/valid_surface.zsm
+                           --out ${CMAKE_CURRENT_BINARY_DIR}/render_patch.png --size 160x120 --tess adaptive --validate)
+mimicface_cli_test(NAME render.no-out EXIT 2 MATCH "--out FILE.png is required" COMMAND render x.zsm)
+mimicface_cli_test(NAME render.bad-size EXIT 2 MATCH "--size: expected WxH" COMMAND render x.zsm --out y.png --size 100)
+mimicface_cli_test(NAME render.bad-view EXIT 2 MATCH "unknown view 'back'" COMMAND render x.zsm --out y.png --view back)
+mimicface_cli_test(NAME render.bad-tess EXIT 2 MATCH "--tess: 65 is outside" COMMAND render x.zsm --out y.png --tess 65)
+mimicface_cli_test(NAME render.missing-model EXIT 1 MATCH "/no/model.zsm: no such file"
+                   COMMAND render /no/model.zsm --out ${CMAKE_CURRENT_BINARY_DIR}/never.png)
+mimicface_cli_test(NAME render.bad-device EXIT 1 MATCH "no Vulkan device matches 'no-such-gpu'"
+                   COMMAND render ${PROJECT_SOURCE_DIR}/tests/core/io/data/valid_surface.zsm --out y.png --device no-such-gpu)

@@ -1,0 +1,101 @@
+// mimicface render: a headless render of a surface model to PNG (no display needed).
+
+#include "core/io/png_writer.h"
+#include "core/io/zsm.h"
+#include "engine/headless_render.h"
+#include "ui/cli/args.h"
+#include "ui/commands.h"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace mf::cli {
+namespace {
+
+struct Size {
+    int width, height;
+};
+
+Size parseSize(const std::string& text) {
+    const size_t x = text.find('x');
+    if (x == std::string::npos) throw UsageError("--size: expected WxH, got '" + text + "'");
+    return {static_cast<int>(parseInteger(text.substr(0, x), "--size width", 16, 8192)),
+            static_cast<int>(parseInteger(text.substr(x + 1), "--size height", 16, 8192))};
+}
+
+}  // namespace
+
+int runRender(CommandArgs args) {
+    std::string modelPath, out, size = "1280x720", view = "3q", tess = "16", device, wire;
+    bool validate = false;
+    ArgParser parser("render",
+                     "Renders a ZSM surface model headless (no display needed) with the Vulkan tessellation\n"
+                     "pipeline to a PNG, and prints its path. MODEL defaults to the generic face,\n" +
+                         std::string(MIMICFACE_GENERIC_FACE_ZSM) + ".");
+    parser.positional("MODEL", "a .zsm surface model (default: the generic face)", &modelPath, false);
+    parser.option("out", "FILE.png", "the image to write (required)", &out);
+    parser.option("size", "WxH", "image size in pixels (default 1280x720)", &size);
+    parser.option("view", "front|left|right|top|3q", "camera (default 3q)", &view);
+    parser.option("tess", "N|adaptive", "tessellation: fixed level 1..64 (default 16) or adaptive", &tess);
+    parser.option("wire", "PIXELS", "overlay the tessellation wireframe, lines this wide", &wire);
+    parser.option("device", "NAME|INDEX", "Vulkan device (default: MIMICFACE_DEVICE, else the best GPU)", &device);
+    parser.flag("validate", "enable the Vulkan validation layers and report their messages", &validate);
+    if (auto exit = parser.parse(args)) return *exit;
+
+    RenderRequest request;
+    try {
+        if (out.empty()) throw UsageError("--out FILE.png is required");
+        const Size s = parseSize(size);
+        request.width = s.width;
+        request.height = s.height;
+        auto v = parseView(view);
+        if (!v) throw UsageError("--view: " + v.error().message);
+        request.view = *v;
+        request.tessellation.fixedLevel = tess == "adaptive" ? 0 : static_cast<int>(parseInteger(tess, "--tess", 1, 64));
+        if (!wire.empty()) request.wireframePixels = static_cast<float>(parseDouble(wire, "--wire"));
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "mimicface render: %s\n\n%s", e.what(), parser.usage().c_str());
+        return kExitUsage;
+    }
+    if (modelPath.empty()) {
+        modelPath = MIMICFACE_GENERIC_FACE_ZSM;
+        if (!std::filesystem::exists(modelPath)) {
+            std::fprintf(stderr, "mimicface render: the generic face %s does not exist yet; give a MODEL.zsm\n",
+                         modelPath.c_str());
+            return 1;
+        }
+    }
+    auto model = readZsm(modelPath);
+    if (!model) {
+        std::fprintf(stderr, "mimicface render: %s\n", model.error().message.c_str());
+        return 1;
+    }
+    std::vector<Surface<double>> surfaces;
+    for (const auto& f : model->features) surfaces.push_back(f.surface);
+
+    auto context = Context::create({validate, device, true});
+    if (!context) {
+        std::fprintf(stderr, "mimicface render: %s\n", context.error().message.c_str());
+        return 1;
+    }
+    std::printf("device: %s\n", (*context)->deviceName().c_str());
+    auto image = renderHeadless(**context, surfaces, request);
+    if (!image) {
+        std::fprintf(stderr, "mimicface render: %s\n", image.error().message.c_str());
+        return 1;
+    }
+    if (Status s = writePng(out, image->width, image->height, image->rgba); !s) {
+        std::fprintf(stderr, "mimicface render: %s\n", s.message().c_str());
+        return 1;
+    }
+    if (validate) {
+        const ValidationReport& report = (*context)->validation();
+        for (const std::string& m : report.messages) std::fprintf(stderr, "validation: %s\n", m.c_str());
+        std::printf("validation: %d errors, %d warnings\n", report.errors, report.warnings);
+        if (report.errors > 0) return 1;
+    }
+    std::printf("%s\n", out.c_str());
+    return 0;
+}
+
+}  // namespace mf::cli
