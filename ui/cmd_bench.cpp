@@ -4,6 +4,7 @@
 
 #include "core/nurbs/grid_eval.h"
 #include "core/nurbs/interpolate.h"
+#include "ui/bench_support.h"
 #include "ui/cli/args.h"
 #include "ui/cli/json.h"
 #include "ui/commands.h"
@@ -21,74 +22,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-struct Timing {
-    double medianSeconds = 0, bestSeconds = 0;
-    int runs = 0;
-};
-
-// Runs `work` once to warm up, then at least 7 times and for at least `minSeconds` in all.
-Timing measure(const std::function<void()>& work, double minSeconds = 0.5) {
-    work();
-    std::vector<double> seconds;
-    double total = 0;
-    while (seconds.size() < 7 || total < minSeconds) {
-        const auto start = Clock::now();
-        work();
-        const double s = std::chrono::duration<double>(Clock::now() - start).count();
-        seconds.push_back(s);
-        total += s;
-    }
-    std::sort(seconds.begin(), seconds.end());
-    return {seconds[seconds.size() / 2], seconds.front(), static_cast<int>(seconds.size())};
-}
-
-std::string cpuName() {
-    std::ifstream in("/proc/cpuinfo");
-    for (std::string line; std::getline(in, line);)
-        if (line.starts_with("model name"))
-            if (auto colon = line.find(':'); colon != std::string::npos) return line.substr(colon + 2);
-    return "unknown";
-}
-
-void machine(JsonWriter& json) {
-    json.key("machine")
-        .beginObject()
-        .key("cpu")
-        .value(cpuName())
-        .key("hardware_threads")
-        .value(static_cast<int>(std::thread::hardware_concurrency()))
-        .endObject();
-}
-
-// The benchmark surface: 8 x 8 control points, clamped uniform knots
-// {0,0,0,0,.2,.4,.6,.8,1,1,1,1} in both directions, a wavy sheet with weights in [1, 2].
-Surface<double> benchmarkSurface() {
-    std::mt19937 rng(2026);
-    std::uniform_real_distribution<double> weight(1.0, 2.0), bump(-0.1, 0.1);
-    Surface<double> s;
-    s.rows = s.cols = 8;
-    s.knotsU = s.knotsV = {0, 0, 0, 0, 0.2, 0.4, 0.6, 0.8, 1, 1, 1, 1};
-    for (int i = 0; i < 8; ++i)
-        for (int j = 0; j < 8; ++j) {
-            const Vec3<double> p(i / 7.0, j / 7.0, 0.2 * std::sin(i) * std::cos(j) + bump(rng));
-            s.controlPoints.push_back(homogeneous(p, weight(rng)));
-        }
-    return s;
-}
-
-template <class T>
-Surface<T> convertSurface(const Surface<double>& s) {
-    Surface<T> out;
-    out.degreeU = s.degreeU;
-    out.degreeV = s.degreeV;
-    out.rows = s.rows;
-    out.cols = s.cols;
-    out.knotsU.assign(s.knotsU.begin(), s.knotsU.end());
-    out.knotsV.assign(s.knotsV.begin(), s.knotsV.end());
-    for (const auto& p : s.controlPoints) out.controlPoints.push_back(Vec4<T>(p));
-    return out;
-}
-
 struct EvalFigures {
     double positions = 0, positionsNormals = 0, prepareMs = 0;  // points per second (median run)
     double positionsBest = 0, positionsNormalsBest = 0;
@@ -98,7 +31,7 @@ template <class T>
 EvalFigures benchGrid(const Surface<double>& surface, int grid, int threads) {
     std::vector<T> params(static_cast<size_t>(grid));
     for (int i = 0; i < grid; ++i) params[static_cast<size_t>(i)] = T(i) / T(grid - 1);
-    const Surface<T> s = convertSurface<T>(surface);
+    const Surface<T> s = castSurface<T>(surface);
     const auto prepareStart = Clock::now();
     auto evaluator = SurfaceGridEvaluator<T>::create(s, params, params);
     EvalFigures f;
@@ -160,7 +93,7 @@ int benchCpuEval(CommandArgs args) {
             .key("double")
             .value(d.prepareMs)
             .endObject();
-        machine(out);
+        writeMachine(out);
         out.endObject();
         std::puts(out.str().c_str());
     } else {
@@ -219,7 +152,7 @@ int benchFit(CommandArgs args) {
         out.beginObject().key("benchmark").value("fit").key("curves").value(34).key("points").value(points);
         out.key("fit_34_curves_ms").value(ms).key("fit_34_curves_best_ms").value(t.bestSeconds * 1e3);
         out.key("per_curve_us").value(ms * 1e3 / 34).key("max_residual").value(worstResidual);
-        machine(out);
+        writeMachine(out);
         out.endObject();
         std::puts(out.str().c_str());
     } else {
@@ -234,9 +167,10 @@ int benchFit(CommandArgs args) {
 
 int runBench(CommandArgs args) {
     static constexpr const char* usage =
-        "usage: mimicface bench <cpu-eval|fit> [--json]\n\n"
+        "usage: mimicface bench <cpu-eval|fit|gpu> [--json]\n\n"
         "  cpu-eval  CPU grid evaluation of a rational bicubic surface, points per second\n"
-        "  fit       reverse computation of 34 curves, milliseconds\n";
+        "  fit       reverse computation of 34 curves, milliseconds\n"
+        "  gpu       Vulkan compute evaluation, tessellated rendering, edit-to-result time\n";
     if (args.empty()) {
         std::fprintf(stderr, "mimicface bench: which benchmark?\n\n%s", usage);
         return kExitUsage;
@@ -247,6 +181,7 @@ int runBench(CommandArgs args) {
     }
     if (args[0] == "cpu-eval") return benchCpuEval(args.subspan(1));
     if (args[0] == "fit") return benchFit(args.subspan(1));
+    if (args[0] == "gpu") return benchGpu(args.subspan(1));
     std::fprintf(stderr, "mimicface bench: unknown benchmark '%s'\n\n%s", args[0].c_str(), usage);
     return kExitUsage;
 }

@@ -12,6 +12,7 @@ using CommandArgs = std::span<const std::string>;
 int runFitCurve(CommandArgs args);
 int runCheck(CommandArgs args);
 int runBench(CommandArgs args);
+int benchGpu(CommandArgs args);  // mimicface bench gpu
 int runRender(CommandArgs args);
 int runDetect(CommandArgs args);
 int runDetectEval(CommandArgs args);

@@ -39,6 +39,20 @@ struct Surface {
     T vEnd() const { return knotsV[static_cast<size_t>(cols)]; }
 };
 
+// The same surface in another scalar type (e.g. the float twin of a double reference).
+template <class To, class From>
+Surface<To> castSurface(const Surface<From>& s) {
+    Surface<To> out;
+    out.degreeU = s.degreeU;
+    out.degreeV = s.degreeV;
+    out.rows = s.rows;
+    out.cols = s.cols;
+    out.knotsU.assign(s.knotsU.begin(), s.knotsU.end());
+    out.knotsV.assign(s.knotsV.begin(), s.knotsV.end());
+    for (const auto& p : s.controlPoints) out.controlPoints.push_back(Vec4<To>(p));
+    return out;
+}
+
 template <class T>
 Status validateSurface(const Surface<T>& s) {
     if (s.rows < 1 || s.cols < 1 || s.controlPoints.size() != static_cast<size_t>(s.rows) * static_cast<size_t>(s.cols))

@@ -7,19 +7,6 @@ using namespace mf;
 
 namespace {
 
-template <class T>
-Surface<T> toScalar(const Surface<double>& s) {
-    Surface<T> out;
-    out.degreeU = s.degreeU;
-    out.degreeV = s.degreeV;
-    out.rows = s.rows;
-    out.cols = s.cols;
-    out.knotsU.assign(s.knotsU.begin(), s.knotsU.end());
-    out.knotsV.assign(s.knotsV.begin(), s.knotsV.end());
-    for (const auto& p : s.controlPoints) out.controlPoints.push_back(Vec4<T>(p));
-    return out;
-}
-
 std::vector<double> gridParams(double start, double end, int count) {
     std::vector<double> t;
     for (int i = 0; i < count; ++i) t.push_back(start + (end - start) * i / (count - 1));
@@ -65,7 +52,7 @@ TEST_CASE("float grid evaluation is within 1e-5 of double, relative to the size"
     const auto us = gridParams(0, 1, 64), vs = gridParams(-1, 2, 64);
     const std::vector<float> usf(us.begin(), us.end()), vsf(vs.begin(), vs.end());
     auto ed = SurfaceGridEvaluator<double>::create(s, us, vs);
-    auto ef = SurfaceGridEvaluator<float>::create(toScalar<float>(s), usf, vsf);
+    auto ef = SurfaceGridEvaluator<float>::create(castSurface<float>(s), usf, vsf);
     REQUIRE(ed.ok());
     REQUIRE(ef.ok());
     std::vector<Vec3<double>> pd(ed->numPoints()), nd(ed->numPoints());

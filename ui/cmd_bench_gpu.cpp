@@ -1,0 +1,183 @@
+// mimicface bench gpu: the Vulkan evaluators and renderer on the device in use (lavapipe in CI).
+
+#include "core/io/zsm.h"
+#include "core/nurbs/grid_eval.h"
+#include "engine/compute_evaluator.h"
+#include "engine/headless_render.h"
+#include "engine/vk/check.h"
+#include "ui/bench_support.h"
+#include "ui/cli/args.h"
+#include "ui/commands.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+namespace mf::cli {
+namespace {
+
+constexpr int kGrid = 512;      // compute and CPU grid per surface, as bench cpu-eval
+constexpr int kEditGrid = 64;   // the compute grid an editor would use per surface
+constexpr int kDefaultLevel = 16;
+
+struct RenderFigure {
+    std::string path;
+    int level;  // 0: adaptive
+    double frameMs;
+    uint64_t triangles, evaluations;
+};
+
+// Tessellated frames at 1280 x 720 with MSAA: median frame time (record, submit, wait) and the
+// pipeline-statistics counts of one frame.
+RenderFigure benchFrames(Context& context, const GpuModel& model, std::span<const Surface<double>> surfaces, int level) {
+    auto target = OffscreenTarget::create(context, 1280, 720, 4);
+    auto renderer = SurfaceRenderer::create(context, model, (*target)->renderPass(), (*target)->samples());
+    if (!target || !renderer) throw vk::VulkanError("creating the renderer", VK_ERROR_INITIALIZATION_FAILED);
+    glm::vec3 lo, hi;
+    controlBox(surfaces, lo, hi);
+    FrameSettings frame;
+    frame.camera = frameBox(lo, hi, View::ThreeQuarter, 1280.0f / 720.0f);
+    frame.viewport = (*target)->extent();
+    frame.tessellation.fixedLevel = level;
+    (*renderer)->update(frame);
+
+    VkQueryPoolCreateInfo queryInfo{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    queryInfo.queryType = VK_QUERY_TYPE_PIPELINE_STATISTICS;
+    queryInfo.queryCount = 1;
+    queryInfo.pipelineStatistics = VK_QUERY_PIPELINE_STATISTIC_CLIPPING_INVOCATIONS_BIT |
+                                   VK_QUERY_PIPELINE_STATISTIC_TESSELLATION_EVALUATION_SHADER_INVOCATIONS_BIT;
+    VkQueryPool pool = VK_NULL_HANDLE;
+    vk::check(vkCreateQueryPool(context.device(), &queryInfo, nullptr, &pool), "vkCreateQueryPool");
+    const vk::UniqueQueryPool ownedPool(context.device(), pool);
+    const float clear[4] = {0, 0, 0, 1};
+    auto draw = [&] {
+        context.runOnce([&](VkCommandBuffer cmd) {
+            vkCmdResetQueryPool(cmd, pool, 0, 1);
+            (*target)->begin(cmd, clear);
+            vkCmdBeginQuery(cmd, pool, 0, 0);
+            (*renderer)->record(cmd);
+            vkCmdEndQuery(cmd, pool, 0);
+            vkCmdEndRenderPass(cmd);
+        });
+    };
+    const Timing t = measure(draw, 1.0);
+    uint64_t counts[2] = {0, 0};  // results come in ascending bit order: clipping, then evaluations
+    vk::check(vkGetQueryPoolResults(context.device(), pool, 0, 1, sizeof counts, counts, sizeof counts,
+                                    VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
+              "vkGetQueryPoolResults");
+    return {"tessellation", level, t.medianSeconds * 1e3, counts[0], counts[1]};
+}
+
+}  // namespace
+
+int benchGpu(CommandArgs args) {
+    bool json = false;
+    std::string modelPath, device;
+    ArgParser parser("bench gpu",
+                     "On the Vulkan device: compute evaluation throughput (positions + normals, 512 x 512 per\n"
+                     "surface) against the CPU grid evaluator (float, one thread) on the same points; the time\n"
+                     "from a control-point edit to the evaluated result; tessellated frames at 1280 x 720 (MSAA\n"
+                     "4x) for fixed levels 4, 8, 16, 32 and adaptive (16 px edges), with triangles per frame.\n"
+                     "MODEL defaults to the generic face, else issue 2's 8 x 8 benchmark surface.");
+    parser.positional("MODEL", "a .zsm surface model", &modelPath, false);
+    parser.option("device", "NAME|INDEX", "Vulkan device", &device);
+    parser.flag("json", "print one JSON object", &json);
+    if (auto exit = parser.parse(args)) return *exit;
+
+    std::vector<Surface<double>> surfaces;
+    std::string modelName = "benchmark surface 8 x 8";
+    if (modelPath.empty() && std::filesystem::exists(MIMICFACE_GENERIC_FACE_ZSM)) modelPath = MIMICFACE_GENERIC_FACE_ZSM;
+    if (!modelPath.empty()) {
+        auto model = readZsm(modelPath);
+        if (!model) {
+            std::fprintf(stderr, "mimicface bench gpu: %s\n", model.error().message.c_str());
+            return 1;
+        }
+        for (const auto& f : model->features) surfaces.push_back(f.surface);
+        modelName = modelPath;
+    } else {
+        surfaces.push_back(benchmarkSurface());
+    }
+    auto context = Context::create({false, device, true});
+    if (!context) {
+        std::fprintf(stderr, "mimicface bench gpu: %s\n", context.error().message.c_str());
+        return 1;
+    }
+    Context& c = **context;
+    auto model = GpuModel::create(c, surfaces);
+    if (!model) {
+        std::fprintf(stderr, "mimicface bench gpu: %s\n", model.error().message.c_str());
+        return 1;
+    }
+
+    // Compute against CPU on the same points.
+    auto compute = ComputeEvaluator::create(c, **model, kGrid, kGrid);
+    const double points = double(surfaces.size()) * kGrid * kGrid;
+    const Timing gpuTime = measure([&] { (*compute)->evaluate(); });
+    std::vector<float> params(kGrid);
+    std::vector<SurfaceGridEvaluator<float>> cpu;
+    for (const auto& s : surfaces) {
+        const Surface<float> f = castSurface<float>(s);
+        for (int i = 0; i < kGrid; ++i) params[static_cast<size_t>(i)] = f.uStart() + (f.uEnd() - f.uStart()) * i / (kGrid - 1);
+        std::vector<float> vparams(kGrid);
+        for (int j = 0; j < kGrid; ++j) vparams[static_cast<size_t>(j)] = f.vStart() + (f.vEnd() - f.vStart()) * j / (kGrid - 1);
+        cpu.push_back(*SurfaceGridEvaluator<float>::create(f, params, vparams));
+    }
+    std::vector<Vec3<float>> positions(kGrid * kGrid), normals(kGrid * kGrid);
+    const Timing cpuTime = measure([&] {
+        for (const auto& e : cpu) e.positionsNormals(positions, normals);
+    });
+
+    // Edit to result: one control point moved, uploaded, and the editing grid re-evaluated.
+    auto editCompute = ComputeEvaluator::create(c, **model, kEditGrid, kEditGrid);
+    std::vector<Vec4<double>> edited = {surfaces[0].controlPoints[surfaces[0].controlPoints.size() / 2]};
+    const Timing editTime = measure([&] {
+        edited[0].z += 1e-3 * edited[0].w;
+        (void)(*model)->updateControlPoints(0, static_cast<int>(surfaces[0].controlPoints.size() / 2), edited);
+        (*editCompute)->evaluate();
+    });
+
+    std::vector<RenderFigure> frames;
+    for (int level : {4, 8, 16, 32, 0}) frames.push_back(benchFrames(c, **model, surfaces, level));
+
+    if (json) {
+        JsonWriter out;
+        out.beginObject().key("benchmark").value("gpu").key("device").value(c.deviceName());
+        out.key("model").value(modelName).key("surfaces").value(static_cast<int>(surfaces.size()));
+        out.key("patches").value((*model)->patchCount()).key("grid").value(kGrid);
+        out.key("compute_pts_per_s").value(points / gpuTime.medianSeconds);
+        out.key("cpu_grid_pts_per_s").value(points / cpuTime.medianSeconds);
+        out.key("edit_grid").value(kEditGrid).key("edit_to_result_ms").value(editTime.medianSeconds * 1e3);
+        out.key("render").beginArray();
+        for (const RenderFigure& f : frames) {
+            out.beginObject().key("path").value(f.path).key("tess");
+            if (f.level > 0)
+                out.value(f.level);
+            else
+                out.value("adaptive");
+            out.key("frame_ms").value(f.frameMs).key("triangles").value(static_cast<long long>(f.triangles));
+            out.key("evaluations").value(static_cast<long long>(f.evaluations));
+            out.key("default").value(f.level == kDefaultLevel).endObject();
+        }
+        out.endArray();
+        writeMachine(out);
+        out.endObject();
+        std::puts(out.str().c_str());
+        return 0;
+    }
+    std::printf("bench gpu on %s, model %s (%zu surfaces, %d patches)\n", c.deviceName().c_str(), modelName.c_str(),
+                surfaces.size(), (*model)->patchCount());
+    std::printf("  compute evaluation  %7.1f M points/s (positions + normals, %d x %d per surface)\n",
+                points / gpuTime.medianSeconds / 1e6, kGrid, kGrid);
+    std::printf("  CPU grid evaluator  %7.1f M points/s (float, one thread, same points)\n",
+                points / cpuTime.medianSeconds / 1e6);
+    std::printf("  edit to result      %7.2f ms (one control point, %d x %d grid per surface)\n",
+                editTime.medianSeconds * 1e3, kEditGrid, kEditGrid);
+    for (const RenderFigure& f : frames)
+        std::printf("  frame 1280x720 tess %-8s %7.2f ms  %8llu triangles%s\n",
+                    f.level > 0 ? std::to_string(f.level).c_str() : "adaptive", f.frameMs,
+                    static_cast<unsigned long long>(f.triangles), f.level == kDefaultLevel ? "  (default)" : "");
+    return 0;
+}
+
+}  // namespace mf::cli
