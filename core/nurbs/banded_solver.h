@@ -57,11 +57,11 @@ public:
                     for (int j = c + 1; j <= lastCol; ++j) at(r, j) -= factor * at(c, j);
             }
         }
-        factorised_ = true;
         return {};
     }
 
-    // Solves in place for one right-hand side of any type with V - T * V and V / T.
+    // Solves in place, after a successful factorise(), for one right-hand side of any type with
+    // V - T * V and V / T.
     template <class V>
     void solve(std::span<V> b) const {
         for (int c = 0; c < n_; ++c) {
@@ -78,8 +78,6 @@ public:
         }
     }
 
-    bool factorised() const { return factorised_; }
-
 private:
     size_t index(int i, int j) const {
         return static_cast<size_t>(i) * static_cast<size_t>(width_) + static_cast<size_t>(j - i + kl_);
@@ -88,7 +86,6 @@ private:
     int n_, kl_, ku_, width_;
     std::vector<T> band_;
     std::vector<int> pivots_;
-    bool factorised_ = false;
 };
 
 }  // namespace mf

@@ -14,6 +14,18 @@ inline constexpr int kMaxDerivative = MF_MAX_DERIV;  // highest derivative the e
 template <class T>
 using BasisDerivs = T[kMaxDerivative + 1][kMaxOrder];
 
+// Binomial coefficients binom(k, i) for k, i <= kMaxDerivative, for Leibniz's rule in the rational
+// derivative formulas.
+inline constexpr int kBinomial[kMaxDerivative + 1][kMaxDerivative + 1] = {{1, 0, 0}, {1, 1, 0}, {1, 2, 1}};
+static_assert(kMaxDerivative == 2, "kBinomial covers orders 0..2");
+
+// A parameter clamped to the domain [start, end]: evaluation outside it would extrapolate the
+// first or last polynomial piece, where a rational weight may even reach zero.
+template <class T>
+T clampToDomain(T u, T start, T end) {
+    return u < start ? start : u > end ? end : u;
+}
+
 // Span of u in a knot vector for degree p (n + 1 = knots.size() - p - 1 control points).
 template <class T>
 int findSpan(std::span<const T> knots, int p, T u) {

@@ -1,6 +1,6 @@
 #pragma once
-// Making curves compatible: one degree, one parameter domain and one knot vector for all, without
-// changing any shape. Opposite boundaries of a surface must be compatible before a control net
+// Making clamped curves compatible: one degree, one parameter domain and one knot vector for all,
+// without changing any shape. Opposite boundaries of a surface must be compatible before a control net
 // can span them (the source document's section 5.4.2 does this by inserting control points,
 // which moves the curves; knot refinement does not).
 
@@ -15,6 +15,9 @@ Status makeCompatible(std::span<Curve<T>> curves) {
     int degree = 0;
     for (size_t i = 0; i < curves.size(); ++i) {
         if (Status s = validateCurve(curves[i]); !s) return Error{"curve " + std::to_string(i) + ": " + s.message()};
+        if (!isClamped<T>(curves[i].knots, curves[i].degree))
+            return Error{"curve " + std::to_string(i) +
+                         ": compatible curves must be clamped (end knots of multiplicity degree + 1)"};
         degree = std::max(degree, curves[i].degree);
     }
     const T start = curves[0].domainStart(), end = curves[0].domainEnd();
@@ -24,7 +27,7 @@ Status makeCompatible(std::span<Curve<T>> curves) {
     for (size_t i = 0; i < curves.size(); ++i) {
         auto elevated = elevateDegree(curves[i], degree);
         if (!elevated) return Error{"curve " + std::to_string(i) + ": " + elevated.error().message};
-        curves[i] = reparameterise(std::move(*elevated), start, end);
+        curves[i] = *reparameterise(std::move(*elevated), start, end);  // valid curve, start < end
         merged = i == 0 ? curves[i].knots : mergeKnotVectors<T>(merged, curves[i].knots, tolerance);
     }
     for (size_t i = 0; i < curves.size(); ++i) {

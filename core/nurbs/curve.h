@@ -6,6 +6,7 @@
 #include "core/nurbs/homogeneous.h"
 #include "core/nurbs/knots.h"
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -28,13 +29,16 @@ Status validateCurve(const Curve<T>& curve) {
     return validateControlPoints<T>(curve.controlPoints, [](size_t i) { return "control point " + std::to_string(i); });
 }
 
-// derivs[k] = k-th derivative of the curve at u, k = 0..order (order <= kMaxDerivative).
+// derivs[k] = k-th derivative of the curve at u, k = 0..order (order is clamped to
+// kMaxDerivative; u to the domain).
 template <class T>
 using CurveDerivs = std::array<Vec3<T>, kMaxDerivative + 1>;
 
 // The homogeneous curve's derivatives A^(k)(u) (The NURBS Book A3.2).
 template <class T>
 std::array<Vec4<T>, kMaxDerivative + 1> homogeneousCurveDerivatives(const Curve<T>& curve, T u, int order) {
+    order = std::clamp(order, 0, kMaxDerivative);
+    u = clampToDomain(u, curve.domainStart(), curve.domainEnd());
     const int p = curve.degree;
     const int span = findSpan<T>(curve.knots, p, u);
     BasisDerivs<T> ders;
@@ -49,13 +53,12 @@ std::array<Vec4<T>, kMaxDerivative + 1> homogeneousCurveDerivatives(const Curve<
 // C^(k) = (A^(k) - sum_{i=1..k} binom(k,i) w^(i) C^(k-i)) / w.
 template <class T>
 CurveDerivs<T> curveDerivatives(const Curve<T>& curve, T u, int order) {
+    order = std::clamp(order, 0, kMaxDerivative);
     const auto a = homogeneousCurveDerivatives(curve, u, order);
-    static_assert(kMaxDerivative == 2, "binomial table below covers orders 0..2");
-    static constexpr int binomial[3][3] = {{1, 0, 0}, {1, 1, 0}, {1, 2, 1}};
     CurveDerivs<T> c{};
     for (int k = 0; k <= order; ++k) {
         Vec3<T> v(a[k]);
-        for (int i = 1; i <= k; ++i) v -= T(binomial[k][i]) * a[i].w * c[k - i];
+        for (int i = 1; i <= k; ++i) v -= T(kBinomial[k][i]) * a[i].w * c[k - i];
         c[k] = v / a[0].w;
     }
     return c;

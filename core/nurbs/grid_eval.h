@@ -22,7 +22,8 @@ namespace mf {
 template <class T>
 class SurfaceGridEvaluator {
 public:
-    // Grid parameters need not be sorted; each must be finite (values outside the domain clamp).
+    // Grid parameters need not be sorted; each must be finite; values outside the domain are
+    // clamped to it (as surfacePoint does).
     static Result<SurfaceGridEvaluator> create(const Surface<T>& surface, std::span<const T> us,
                                                std::span<const T> vs) {
         if (Status s = validateSurface(surface); !s) return s.error();
@@ -60,15 +61,26 @@ public:
         return {};
     }
 
-    // positions[i * numV() + j] = S(us[i], vs[j]).
-    void positions(std::span<Vec3<T>> positions, int threads = 1) const { run(positions.data(), nullptr, threads); }
+    // positions[i * numV() + j] = S(us[i], vs[j]); positions must hold numPoints().
+    Status positions(std::span<Vec3<T>> positions, int threads = 1) const {
+        if (positions.size() < numPoints()) return sizeError(positions.size());
+        run(positions.data(), nullptr, threads);
+        return {};
+    }
 
     // Also normals[i * numV() + j] = unit normal at (us[i], vs[j]) (surface.h's convention).
-    void positionsNormals(std::span<Vec3<T>> positions, std::span<Vec3<T>> normals, int threads = 1) const {
+    Status positionsNormals(std::span<Vec3<T>> positions, std::span<Vec3<T>> normals, int threads = 1) const {
+        if (positions.size() < numPoints() || normals.size() < numPoints())
+            return sizeError(std::min(positions.size(), normals.size()));
         run(positions.data(), normals.data(), threads);
+        return {};
     }
 
 private:
+    Error sizeError(size_t given) const {
+        return Error{"output holds " + std::to_string(given) + " points, the grid has " + std::to_string(numPoints())};
+    }
+
     // Per parameter t: the index of its first non-zero basis function, and the values and first
     // derivatives of the degree + 1 non-zero ones, stored by basis index (values[l][t]) so that the
     // inner loop reads them contiguously.
@@ -82,10 +94,12 @@ private:
         // Padded by a pack so that the evaluation may read whole packs past the last parameter.
         for (auto& v : table.values) v.assign(params.size() + kLanes, T(0));
         for (auto& v : table.derivs) v.assign(params.size() + kLanes, T(0));
+        const T start = knots[static_cast<size_t>(degree)], end = knots[knots.size() - static_cast<size_t>(degree) - 1];
         for (size_t t = 0; t < params.size(); ++t) {
-            const int span = findSpan<T>(knots, degree, params[t]);
+            const T u = clampToDomain(params[t], start, end);
+            const int span = findSpan<T>(knots, degree, u);
             BasisDerivs<T> ders;
-            basisDerivatives<T>(knots, span, params[t], degree, 1, ders);
+            basisDerivatives<T>(knots, span, u, degree, 1, ders);
             for (int l = 0; l <= degree; ++l) {
                 table.values[static_cast<size_t>(l)][t] = ders[0][l];
                 table.derivs[static_cast<size_t>(l)][t] = ders[1][l];

@@ -35,10 +35,13 @@ bool rawParameters(std::span<const glm::dvec3> points, Parameterisation method, 
 
 // The (m + 3) x (m + 3) system of a cubic through m + 1 points at parameters t, factorised:
 // row 0 is P_0 = q_0, row 1 the start condition, rows 2..m the interior points, row m + 1 the end
-// condition, row m + 2 P_n = q_m.
+// condition, row m + 2 P_n = q_m. The derivative rows grow like 1/t_1 and 1/t_1^2, so every row is
+// scaled to a largest entry of 1 (equilibration), lest one short segment make the solver's pivot
+// threshold reject legitimate pivots; rowScale scales the right-hand side the same way.
 struct InterpolationSystem {
     std::vector<double> knots;
     BandedMatrix<double> matrix;
+    std::vector<double> rowScale;
 };
 
 Result<InterpolationSystem> buildSystem(std::span<const double> t, EndCondition end) {
@@ -49,12 +52,16 @@ Result<InterpolationSystem> buildSystem(std::span<const double> t, EndCondition 
     knots.insert(knots.end(), kDegree + 1, 1.0);
 
     BandedMatrix<double> a(count, 2, 2);
+    std::vector<double> rowScale(static_cast<size_t>(count), 1.0);
     auto basisRow = [&](int row, double u, int derivative) {
         const int span = findSpan<double>(knots, kDegree, u);
         BasisDerivs<double> ders;
         basisDerivatives<double>(knots, span, u, kDegree, derivative, ders);
+        double largest = 0;
+        for (int j = 0; j <= kDegree; ++j) largest = std::max(largest, std::abs(ders[derivative][j]));
+        rowScale[static_cast<size_t>(row)] = 1.0 / largest;
         for (int j = 0; j <= kDegree; ++j)
-            if (ders[derivative][j] != 0.0) a.at(row, span - kDegree + j) = ders[derivative][j];
+            if (ders[derivative][j] != 0.0) a.at(row, span - kDegree + j) = ders[derivative][j] / largest;
     };
     const int endDerivative = end == EndCondition::Natural ? 2 : 1;
     a.at(0, 0) = 1.0;
@@ -63,24 +70,16 @@ Result<InterpolationSystem> buildSystem(std::span<const double> t, EndCondition 
     basisRow(m + 1, 1.0, endDerivative);
     a.at(m + 2, m + 2) = 1.0;
     if (Status s = a.factorise(); !s) return Error{"interpolation system: " + s.message()};
-    return InterpolationSystem{std::move(knots), std::move(a)};
+    return InterpolationSystem{std::move(knots), std::move(a), std::move(rowScale)};
 }
 
-// Derivative at t[0] of the parabola through the first three points (Bessel's end condition);
-// the chord direction when there are only two.
-glm::dvec3 besselStart(std::span<const glm::dvec3> q, std::span<const double> t) {
-    if (q.size() == 2) return (q[1] - q[0]) / (t[1] - t[0]);
-    const double t0 = t[0], t1 = t[1], t2 = t[2];
-    return q[0] * ((2 * t0 - t1 - t2) / ((t0 - t1) * (t0 - t2))) + q[1] * ((t0 - t2) / ((t1 - t0) * (t1 - t2))) +
-           q[2] * ((t0 - t1) / ((t2 - t0) * (t2 - t1)));
-}
-
-glm::dvec3 besselEnd(std::span<const glm::dvec3> q, std::span<const double> t) {
-    const size_t m = q.size() - 1;
-    if (m == 1) return (q[1] - q[0]) / (t[1] - t[0]);
-    const double t0 = t[m], t1 = t[m - 1], t2 = t[m - 2];
-    return q[m] * ((2 * t0 - t1 - t2) / ((t0 - t1) * (t0 - t2))) + q[m - 1] * ((t0 - t2) / ((t1 - t0) * (t1 - t2))) +
-           q[m - 2] * ((t0 - t1) / ((t2 - t0) * (t2 - t1)));
+// Bessel's end condition: the derivative at t[a] of the parabola through the points a, b, c (the
+// chord's direction when there are only two points, b = c).
+glm::dvec3 besselDerivative(std::span<const glm::dvec3> q, std::span<const double> t, size_t a, size_t b, size_t c) {
+    if (b == c) return (q[b] - q[a]) / (t[b] - t[a]);
+    const double t0 = t[a], t1 = t[b], t2 = t[c];
+    return q[a] * ((2 * t0 - t1 - t2) / ((t0 - t1) * (t0 - t2))) + q[b] * ((t0 - t2) / ((t1 - t0) * (t1 - t2))) +
+           q[c] * ((t0 - t1) / ((t2 - t0) * (t2 - t1)));
 }
 
 // Solves for the control points through q (any linear end condition keeps the result linear in
@@ -93,12 +92,13 @@ std::vector<glm::dvec3> solvePoints(const InterpolationSystem& system, std::span
     for (size_t k = 1; k < m; ++k) b[k + 1] = q[k];
     b[m + 2] = q[m];
     if (options.end == EndCondition::Bessel) {
-        b[1] = besselStart(q, t);
-        b[m + 1] = besselEnd(q, t);
+        b[1] = besselDerivative(q, t, 0, 1, std::min<size_t>(2, m));
+        b[m + 1] = besselDerivative(q, t, m, m - 1, m >= 2 ? m - 2 : m - 1);
     } else if (options.end == EndCondition::Tangents) {
         b[1] = options.startDerivative;
         b[m + 1] = options.endDerivative;
     }
+    for (size_t k = 0; k < b.size(); ++k) b[k] *= system.rowScale[k];
     system.matrix.solve(std::span<glm::dvec3>(b));
     return b;
 }

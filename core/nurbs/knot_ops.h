@@ -38,6 +38,7 @@ Status validateKnotsToInsert(std::span<const T> knots, int degree, std::span<con
 // validateKnotsToInsert.
 template <class T>
 Result<Curve<T>> refineKnots(const Curve<T>& curve, std::span<const T> x) {
+    if (Status s = validateCurve(curve); !s) return s.error();
     if (Status s = validateKnotsToInsert<T>(curve.knots, curve.degree, x); !s) return s.error();
     if (x.empty()) return curve;
     const int p = curve.degree;
@@ -101,6 +102,7 @@ Result<Curve<T>> insertKnot(const Curve<T>& curve, T u, int times = 1) {
 // control point at C(u).
 template <class T>
 Result<std::pair<Curve<T>, Curve<T>>> splitCurve(const Curve<T>& curve, T u) {
+    if (Status s = validateCurve(curve); !s) return s.error();
     if (!std::isfinite(u) || !(u > curve.domainStart() && u < curve.domainEnd()))
         return Error{"split parameter " + formatNumber(u) + " is not inside the domain (" +
                      formatNumber(curve.domainStart()) + ", " + formatNumber(curve.domainEnd()) + ")"};
@@ -129,7 +131,10 @@ Result<std::pair<Curve<T>, Curve<T>>> splitCurve(const Curve<T>& curve, T u) {
 
 // Maps the knots affinely onto [start, end]; the shape is unchanged, derivatives scale.
 template <class T>
-Curve<T> reparameterise(Curve<T> curve, T start, T end) {
+Result<Curve<T>> reparameterise(Curve<T> curve, T start, T end) {
+    if (Status s = validateCurve(curve); !s) return s.error();
+    if (!std::isfinite(start) || !std::isfinite(end) || !(start < end))
+        return Error{"cannot map a curve onto [" + formatNumber(start) + ", " + formatNumber(end) + "]"};
     const T oldStart = curve.domainStart(), oldEnd = curve.domainEnd();
     const T scale = (end - start) / (oldEnd - oldStart);
     for (T& k : curve.knots) k = k == oldEnd ? end : start + (k - oldStart) * scale;
@@ -177,6 +182,7 @@ enum class Direction { U, V };
 // every column or row of the control net).
 template <class T>
 Result<Surface<T>> refineSurfaceKnots(const Surface<T>& s, Direction direction, std::span<const T> x) {
+    if (Status v = validateSurface(s); !v) return v.error();
     const bool alongU = direction == Direction::U;
     const int lines = alongU ? s.cols : s.rows;  // each line is a curve in the refined direction
     const int length = alongU ? s.rows : s.cols;

@@ -47,7 +47,8 @@
 
 // The NURBS Book A2.1, exact at both ends of the range: returns the span s in [p, n] with
 // U[s] <= u < U[s + 1]. For u at (or beyond) the end of the domain it returns the last non-empty
-// span, so that u == U[n + 1] evaluates the curve's end point; u before the start returns p.
+// span, so that u == U[n + 1] evaluates the curve's end point; u before the start returns the
+// first non-empty span.
 // The search is bounded, so corrupt knots or a NaN parameter still end it with an index in range.
 MF_FN int mfFindSpan(int n, int p, Real u, MF_KNOTS_PARAM) {
     if (u >= MF_KNOT(n + 1)) {

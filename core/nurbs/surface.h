@@ -15,6 +15,7 @@
 #include "core/nurbs/homogeneous.h"
 #include "core/nurbs/knots.h"
 
+#include <algorithm>
 #include <array>
 #include <limits>
 #include <vector>
@@ -66,12 +67,16 @@ Status validateSurface(const Surface<T>& s) {
     });
 }
 
-// derivs[k][l] = d^(k+l) S / du^k dv^l for k + l <= order (order <= kMaxDerivative).
+// derivs[k][l] = d^(k+l) S / du^k dv^l for k + l <= order (order is clamped to kMaxDerivative;
+// u and v to the domain).
 template <class T>
 using SurfaceDerivs = std::array<std::array<Vec3<T>, kMaxDerivative + 1>, kMaxDerivative + 1>;
 
 template <class T>
 SurfaceDerivs<T> surfaceDerivatives(const Surface<T>& s, T u, T v, int order) {
+    order = std::clamp(order, 0, kMaxDerivative);
+    u = clampToDomain(u, s.uStart(), s.uEnd());
+    v = clampToDomain(v, s.vStart(), s.vEnd());
     const int p = s.degreeU, q = s.degreeV;
     const int spanU = findSpan<T>(s.knotsU, p, u);
     const int spanV = findSpan<T>(s.knotsV, q, v);
@@ -92,18 +97,16 @@ SurfaceDerivs<T> surfaceDerivatives(const Surface<T>& s, T u, T v, int order) {
     }
 
     // Rational derivatives (The NURBS Book eq. 4.20, A4.4).
-    static_assert(kMaxDerivative == 2, "binomial table below covers orders 0..2");
-    static constexpr int binomial[3][3] = {{1, 0, 0}, {1, 1, 0}, {1, 2, 1}};
     SurfaceDerivs<T> skl{};
     for (int k = 0; k <= order; ++k) {
         for (int l = 0; l <= order - k; ++l) {
             Vec3<T> v3(a[k][l]);
-            for (int j = 1; j <= l; ++j) v3 -= T(binomial[l][j]) * a[0][j].w * skl[k][l - j];
+            for (int j = 1; j <= l; ++j) v3 -= T(kBinomial[l][j]) * a[0][j].w * skl[k][l - j];
             for (int i = 1; i <= k; ++i) {
-                v3 -= T(binomial[k][i]) * a[i][0].w * skl[k - i][l];
+                v3 -= T(kBinomial[k][i]) * a[i][0].w * skl[k - i][l];
                 Vec3<T> v2(0);
-                for (int j = 1; j <= l; ++j) v2 += T(binomial[l][j]) * a[i][j].w * skl[k - i][l - j];
-                v3 -= T(binomial[k][i]) * v2;
+                for (int j = 1; j <= l; ++j) v2 += T(kBinomial[l][j]) * a[i][j].w * skl[k - i][l - j];
+                v3 -= T(kBinomial[k][i]) * v2;
             }
             skl[k][l] = v3 / a[0][0].w;
         }
@@ -125,6 +128,8 @@ bool normalIsDegenerate(const Vec3<T>& cross, const Vec3<T>& du, const Vec3<T>& 
 
 template <class T>
 Vec3<T> surfaceNormal(const Surface<T>& s, T u, T v) {
+    u = clampToDomain(u, s.uStart(), s.uEnd());
+    v = clampToDomain(v, s.vStart(), s.vEnd());
     auto d = surfaceDerivatives(s, u, v, 1);
     Vec3<T> n = glm::cross(d[1][0], d[0][1]);
     if (normalIsDegenerate(n, d[1][0], d[0][1])) {

@@ -1,5 +1,6 @@
 #include "ui/cli/args.h"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -91,7 +92,6 @@ void ArgParser::parseOrThrow(std::span<const std::string> args) {
 
 std::optional<int> ArgParser::parse(std::span<const std::string> args) {
     for (const std::string& a : args) {
-        if (a == "--") break;
         if (a == "--help" || a == "-h") {
             std::fputs(usage().c_str(), stdout);
             return 0;

@@ -2,9 +2,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 using namespace mf;
 namespace fs = std::filesystem;
@@ -29,15 +29,21 @@ TEST_CASE("atomic writes replace the whole file and leave no temporary", "[io][a
     fs::remove_all(dir);
 }
 
-TEST_CASE("a failed write leaves the existing file untouched", "[io][atomic-file]") {
+TEST_CASE("a failed write leaves what was there untouched and no temporary behind", "[io][atomic-file]") {
     const fs::path dir = scratchDir();
-    const std::string path = (dir / "saved.txt").string();
-    REQUIRE(writeFileAtomically(path, "precious\n").ok());
-    // A directory in the way of the target: rename fails, the old content survives elsewhere.
-    const std::string blocked = (dir / "missing-dir" / "x.txt").string();
-    const Status s = writeFileAtomically(blocked, "data");
-    CHECK(s.message().find("missing-dir/x.txt: cannot write") != std::string::npos);
-    CHECK(*readTextFile(path) == "precious\n");
+    // The target is a non-empty directory: the temporary is written, the rename fails.
+    const fs::path target = dir / "saved";
+    fs::create_directories(target);
+    REQUIRE(writeFileAtomically((target / "inside.txt").string(), "precious\n").ok());
+    const Status s = writeFileAtomically(target.string(), "data");
+    CHECK(s.message().find("saved: cannot replace") != std::string::npos);
+    CHECK(*readTextFile((target / "inside.txt").string()) == "precious\n");
+    int entries = 0;
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+    CHECK(entries == 1);  // only the directory: the temporary was removed
+    // A missing directory fails at the start.
+    CHECK(writeFileAtomically((dir / "missing" / "x.txt").string(), "data").message().find("cannot write") !=
+          std::string::npos);
     fs::remove_all(dir);
 }
 

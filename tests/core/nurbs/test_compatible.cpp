@@ -33,3 +33,10 @@ TEST_CASE("making an invalid curve compatible names it", "[nurbs][compatible]") 
     const Status s = makeCompatible<double>(curves);
     CHECK(s.message().find("curve 1: control point 2 has weight -1") == 0);
 }
+
+TEST_CASE("only clamped curves are made compatible", "[nurbs][compatible]") {
+    std::mt19937 rng(43);
+    std::vector<Curve<double>> curves = {test::randomCurve(rng, 3, 5), test::randomCurve(rng, 3, 6)};
+    curves[1].knots = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9};  // uniform, unclamped
+    CHECK(makeCompatible<double>(curves).message().find("curve 1: compatible curves must be clamped") == 0);
+}

@@ -33,8 +33,8 @@ TEST_CASE("grid evaluation equals point-by-point evaluation", "[nurbs][grid-eval
             auto e = SurfaceGridEvaluator<double>::create(s, us, vs);
             REQUIRE(e.ok());
             std::vector<Vec3<double>> positions(e->numPoints()), normals(e->numPoints()), positionsOnly(e->numPoints());
-            e->positionsNormals(positions, normals);
-            e->positions(positionsOnly);
+            REQUIRE(e->positionsNormals(positions, normals).ok());
+            REQUIRE(e->positions(positionsOnly).ok());
             for (size_t i = 0; i < us.size(); ++i)
                 for (size_t j = 0; j < vs.size(); ++j) {
                     const size_t k = i * vs.size() + j;
@@ -57,8 +57,8 @@ TEST_CASE("float grid evaluation is within 1e-5 of double, relative to the size"
     REQUIRE(ef.ok());
     std::vector<Vec3<double>> pd(ed->numPoints()), nd(ed->numPoints());
     std::vector<Vec3<float>> pf(ef->numPoints()), nf(ef->numPoints());
-    ed->positionsNormals(pd, nd);
-    ef->positionsNormals(pf, nf);
+    REQUIRE(ed->positionsNormals(pd, nd).ok());
+    REQUIRE(ef->positionsNormals(pf, nf).ok());
     const double diagonal = boxDiagonal(pd);
     double worstPosition = 0, worstNormal = 0;
     for (size_t k = 0; k < pd.size(); ++k) {
@@ -66,7 +66,7 @@ TEST_CASE("float grid evaluation is within 1e-5 of double, relative to the size"
         worstNormal = std::max(worstNormal, glm::length(Vec3<double>(nf[k]) - nd[k]));
     }
     CHECK(worstPosition < 1e-5);
-    CHECK(worstNormal < 1e-3);  // unit normals: float error grows where dS/du x dS/dv is short
+    CHECK(worstNormal < 1e-4);
 }
 
 TEST_CASE("threads split the work without changing the result", "[nurbs][grid-eval]") {
@@ -75,8 +75,8 @@ TEST_CASE("threads split the work without changing the result", "[nurbs][grid-ev
     const auto us = gridParams(0, 1, 37), vs = gridParams(-1, 2, 29);
     auto e = SurfaceGridEvaluator<double>::create(s, us, vs);
     std::vector<Vec3<double>> p1(e->numPoints()), n1(e->numPoints()), p3(e->numPoints()), n3(e->numPoints());
-    e->positionsNormals(p1, n1, 1);
-    e->positionsNormals(p3, n3, 3);
+    REQUIRE(e->positionsNormals(p1, n1, 1).ok());
+    REQUIRE(e->positionsNormals(p3, n3, 3).ok());
     CHECK(p1 == p3);
     CHECK(n1 == n3);
 }
@@ -89,7 +89,7 @@ TEST_CASE("editing control points re-evaluates with the same tables", "[nurbs][g
     s.at(2, 3) = homogeneous(Vec3<double>(5, 5, 5), 2.0);
     REQUIRE(e->setControlPoints(s.controlPoints).ok());
     std::vector<Vec3<double>> p(e->numPoints());
-    e->positions(p);
+    REQUIRE(e->positions(p).ok());
     for (size_t i = 0; i < us.size(); ++i)
         for (size_t j = 0; j < vs.size(); ++j)
             CHECK(glm::length(p[i * vs.size() + j] - surfacePoint(s, us[i], vs[j])) < 1e-13);
@@ -107,11 +107,30 @@ TEST_CASE("degenerate normals on the grid follow the reference rule", "[nurbs][g
     const auto us = gridParams(0, 1, 5), vs = gridParams(-1, 2, 7);
     auto e = SurfaceGridEvaluator<double>::create(s, us, vs);
     std::vector<Vec3<double>> p(e->numPoints()), n(e->numPoints());
-    e->positionsNormals(p, n);
+    REQUIRE(e->positionsNormals(p, n).ok());
     for (size_t j = 0; j < vs.size(); ++j) {
         CHECK(glm::length(n[j]) == Approx(1.0).epsilon(1e-12));
         CHECK(glm::length(n[j] - surfaceNormal(s, 0.0, vs[j])) < 1e-12);
     }
+}
+
+TEST_CASE("unsorted, out-of-domain and single-line grids, more threads than rows", "[nurbs][grid-eval]") {
+    std::mt19937 rng(57);
+    const Surface<double> s = test::randomSurface(rng, 3, 3, 6, 6);
+    const std::vector<double> us = {0.7, -0.5, 0.2, 1.0, 3.0}, vs = {1.9, -1.0, 5.0, 0.3, 0.31};
+    for (auto [u, v] : {std::pair{us, vs}, {std::vector<double>{0.4}, vs}, {us, std::vector<double>{0.4}}}) {
+        auto e = SurfaceGridEvaluator<double>::create(s, u, v);
+        REQUIRE(e.ok());
+        std::vector<Vec3<double>> p(e->numPoints()), n(e->numPoints());
+        REQUIRE(e->positionsNormals(p, n, 8).ok());
+        for (size_t i = 0; i < u.size(); ++i)
+            for (size_t j = 0; j < v.size(); ++j) {
+                // Outside the domain both clamp: S(3, 5) = S(1, 2).
+                CHECK(glm::length(p[i * v.size() + j] - surfacePoint(s, u[i], v[j])) < 1e-13);
+                CHECK(glm::length(n[i * v.size() + j] - surfaceNormal(s, u[i], v[j])) < 1e-11);
+            }
+    }
+    CHECK(glm::length(surfacePoint(s, 3.0, 5.0) - surfacePoint(s, 1.0, 2.0)) == 0.0);
 }
 
 TEST_CASE("the grid evaluator refuses what it cannot evaluate", "[nurbs][grid-eval]") {
@@ -126,4 +145,8 @@ TEST_CASE("the grid evaluator refuses what it cannot evaluate", "[nurbs][grid-ev
     Surface<double> broken = s;
     broken.knotsU[5] = -3;
     CHECK(!SurfaceGridEvaluator<double>::create(broken, t, t).ok());
+    auto e = SurfaceGridEvaluator<double>::create(s, t, t);
+    std::vector<Vec3<double>> small(8), enough(9);
+    CHECK(e->positions(small).message() == "output holds 8 points, the grid has 9");
+    CHECK(e->positionsNormals(enough, small).message() == "output holds 8 points, the grid has 9");
 }

@@ -111,6 +111,16 @@ TEST_CASE("a curve sampled from a known cubic is reproduced", "[nurbs][interpola
     for (int i = 0; i <= 100; ++i) CHECK(glm::length(curvePoint(fit->curve, i / 100.0) - cubic(i / 100.0)) < 1e-12);
 }
 
+TEST_CASE("a very short segment is still interpolated (rows are equilibrated)", "[nurbs][interpolate]") {
+    for (double e : {1e-5, 1e-8, 1e-11})
+        for (EndCondition end : {EndCondition::Thesis, EndCondition::Bessel, EndCondition::Natural}) {
+            const std::vector<glm::dvec3> points = {{0, 0, 0}, {e, 0, 0}, {1, e, 0}, {2, 0, 0}};
+            auto fit = interpolateCurve(points, {Parameterisation::ChordLength, end});
+            REQUIRE(fit.ok());
+            CHECK(fit->maxResidual < 1e-12);
+        }
+}
+
 TEST_CASE("bad data points give errors, not crashes", "[nurbs][interpolate]") {
     const std::vector<glm::dvec3> one = {{1, 2, 3}};
     CHECK(interpolateCurve(one).error().message == "at least 2 points are needed, got 1");

@@ -79,6 +79,19 @@ TEST_CASE("knot refinement inserts many knots at once without moving the curve",
     }
 }
 
+TEST_CASE("knot operations refuse invalid curves instead of reading past them", "[nurbs][knot-ops]") {
+    std::mt19937 rng(27);
+    Curve<double> c = test::randomCurve(rng, 3, 6);
+    c.knots.resize(3);
+    const std::vector<double> x = {0.5};
+    CHECK(refineKnots<double>(c, x).error().message.find("3 knots given") == 0);
+    CHECK(insertKnot(c, 0.5).error().message.find("3 knots given") == 0);
+    CHECK(splitCurve(c, 0.5).error().message.find("3 knots given") == 0);
+    Surface<double> s = test::randomSurface(rng, 3, 3, 5, 5);
+    s.controlPoints.pop_back();
+    CHECK(refineSurfaceKnots<double>(s, Direction::U, x).error().message.find("the control net holds 24") == 0);
+}
+
 TEST_CASE("bad knots to insert are refused", "[nurbs][knot-ops]") {
     std::mt19937 rng(23);
     const Curve<double> c = test::randomCurve(rng, 3, 6);
@@ -129,7 +142,8 @@ TEST_CASE("merging knot vectors keeps the larger multiplicity", "[nurbs][knot-op
 TEST_CASE("reparameterisation maps the domain and keeps the shape", "[nurbs][knot-ops]") {
     std::mt19937 rng(25);
     const Curve<double> c = test::randomCurve(rng, 3, 7);
-    const Curve<double> r = reparameterise(c, 10.0, 14.0);
+    const Curve<double> r = *reparameterise(c, 10.0, 14.0);
+    CHECK(reparameterise(c, 1.0, 1.0).error().message == "cannot map a curve onto [1, 1]");
     CHECK(r.domainStart() == 10.0);
     CHECK(r.domainEnd() == 14.0);
     for (double u : {0.0, 0.2, 0.5, 0.9, 1.0}) CHECK(glm::length(curvePoint(c, u) - curvePoint(r, 10 + 4 * u)) < 1e-12);
