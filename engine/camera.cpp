@@ -22,10 +22,17 @@ Camera frameBox(const glm::vec3& lo, const glm::vec3& hi, View view, float aspec
     const float radius = std::max(glm::length(hi - lo) * 0.5f, 1e-6f);
     glm::vec3 direction(0, 0, 1), up(0, 1, 0);
     switch (view) {
-        case View::Front: break;
-        case View::Left: direction = {-1, 0, 0}; break;
-        case View::Right: direction = {1, 0, 0}; break;
-        case View::Top: direction = {0, 1, 0}, up = {0, 0, -1}; break;
+        case View::Front:
+            break;
+        case View::Left:
+            direction = {-1, 0, 0};
+            break;
+        case View::Right:
+            direction = {1, 0, 0};
+            break;
+        case View::Top:
+            direction = {0, 1, 0}, up = {0, 0, -1};
+            break;
         case View::ThreeQuarter: {
             const float yaw = glm::radians(35.0f), pitch = glm::radians(15.0f);
             direction = {std::sin(yaw) * std::cos(pitch), std::sin(pitch), std::cos(yaw) * std::cos(pitch)};
@@ -39,7 +46,8 @@ Camera frameBox(const glm::vec3& lo, const glm::vec3& hi, View view, float aspec
     Camera c;
     c.eye = centre + direction * distance;
     c.view = glm::lookAt(c.eye, centre, up);
-    c.projection = glm::perspectiveRH_ZO(fovY, aspect, std::max(distance - 2 * radius, distance * 0.01f), distance + 2 * radius);
+    c.projection =
+        glm::perspectiveRH_ZO(fovY, aspect, std::max(distance - 2 * radius, distance * 0.01f), distance + 2 * radius);
     c.projection[1][1] *= -1;  // Vulkan's framebuffer y points down
     return c;
 }

@@ -9,7 +9,8 @@ namespace mf {
 
 class ComputeEvaluator {
 public:
-    static Result<std::unique_ptr<ComputeEvaluator>> create(Context& context, const GpuModel& model, int gridU, int gridV);
+    static Result<std::unique_ptr<ComputeEvaluator>> create(Context& context, const GpuModel& model, int gridU,
+                                                            int gridV);
 
     // Records the dispatch, with barriers: uploads before it, and after it its vertices visible to
     // vertex input, shader reads, transfers and the host.

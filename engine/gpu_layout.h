@@ -39,13 +39,13 @@ struct GpuVertex {
 // Per-frame parameters of the surface renderer (a uniform buffer).
 struct GpuFrame {
     mat4 viewProjection;
-    vec4 eye;            // camera position (w unused)
-    vec4 viewport;       // width, height in pixels; target edge length in pixels (adaptive); max level
-    vec4 tessellation;   // fixed level (0: adaptive), capture level (0: no capture), unused, unused
-    vec4 lightDirection; // towards the light, world space; w: ambient
-    vec4 lightColour;    // rgb; w: diffuse
-    vec4 surfaceColour;  // linear rgb; w: specular
-    vec4 material;       // shininess, wireframe width in pixels (0: off), unused, unused
+    vec4 eye;             // camera position (w unused)
+    vec4 viewport;        // width, height in pixels; target edge length in pixels (adaptive); max level
+    vec4 tessellation;    // fixed level (0: adaptive), capture level (0: no capture), unused, unused
+    vec4 lightDirection;  // towards the light, world space; w: ambient
+    vec4 lightColour;     // rgb; w: diffuse
+    vec4 surfaceColour;   // linear rgb; w: specular
+    vec4 material;        // shininess, wireframe width in pixels (0: off), unused, unused
 };
 
 #endif  // MF_GPU_LAYOUT_H

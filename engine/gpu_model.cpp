@@ -109,7 +109,8 @@ Result<std::unique_ptr<GpuModel>> GpuModel::create(Context& context, std::span<c
 GpuModel::~GpuModel() = default;
 
 Status GpuModel::updateControlPoints(int surface, int first, std::span<const Vec4<double>> points) {
-    if (surface < 0 || surface >= surfaceCount()) return Error{"surface " + std::to_string(surface) + " does not exist"};
+    if (surface < 0 || surface >= surfaceCount())
+        return Error{"surface " + std::to_string(surface) + " does not exist"};
     const gpu::GpuSurface& s = surfaces_[static_cast<size_t>(surface)];
     const long count = static_cast<long>(points.size());
     if (first < 0 || first + count > static_cast<long>(s.rows) * s.cols)

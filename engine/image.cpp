@@ -26,7 +26,8 @@ Image::Image(Context& context, VkExtent2D extent, VkFormat format, VkImageUsageF
     image_ = vk::UniqueImage(device, image);
     VkMemoryRequirements requirements;
     vkGetImageMemoryRequirements(device, image, &requirements);
-    allocation_ = context.memory().allocate(requirements, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, ResourceTiling::Optimal);
+    allocation_ =
+        context.memory().allocate(requirements, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, ResourceTiling::Optimal);
     vk::check(vkBindImageMemory(device, image, allocation_.memory, allocation_.offset), "vkBindImageMemory");
 
     VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
@@ -40,8 +41,11 @@ Image::Image(Context& context, VkExtent2D extent, VkFormat format, VkImageUsageF
 }
 
 Image::Image(Image&& other) noexcept
-    : context_(other.context_), image_(std::move(other.image_)), allocation_(std::exchange(other.allocation_, {})),
-      view_(std::move(other.view_)), format_(other.format_) {}
+    : context_(other.context_),
+      image_(std::move(other.image_)),
+      allocation_(std::exchange(other.allocation_, {})),
+      view_(std::move(other.view_)),
+      format_(other.format_) {}
 
 Image& Image::operator=(Image&& other) noexcept {
     if (this != &other) {
@@ -55,7 +59,9 @@ Image& Image::operator=(Image&& other) noexcept {
     return *this;
 }
 
-Image::~Image() { release(); }
+Image::~Image() {
+    release();
+}
 
 void Image::release() {
     view_.reset();

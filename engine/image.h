@@ -8,8 +8,8 @@ namespace mf {
 class Image {
 public:
     Image() = default;
-    Image(Context& context, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
-          VkSampleCountFlagBits samples, VkImageAspectFlags aspect);
+    Image(Context& context, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage, VkSampleCountFlagBits samples,
+          VkImageAspectFlags aspect);
     Image(Image&& other) noexcept;
     Image& operator=(Image&& other) noexcept;
     ~Image();

@@ -18,11 +18,14 @@ Result<std::unique_ptr<OffscreenTarget>> OffscreenTarget::create(Context& contex
 
     // Attachment 0 is rendered to; with MSAA it is resolved into attachment 2, the image read back.
     const VkImageUsageFlags readable = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-    t->colour_ = Image(context, t->extent_, kColourFormat, msaa ? VkImageUsageFlags(VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT) : readable,
-                       t->samples_, VK_IMAGE_ASPECT_COLOR_BIT);
+    t->colour_ = Image(context, t->extent_, kColourFormat,
+                       msaa ? VkImageUsageFlags(VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT) : readable, t->samples_,
+                       VK_IMAGE_ASPECT_COLOR_BIT);
     t->depth_ = Image(context, t->extent_, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, t->samples_,
                       VK_IMAGE_ASPECT_DEPTH_BIT);
-    if (msaa) t->resolve_ = Image(context, t->extent_, kColourFormat, readable, VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+    if (msaa)
+        t->resolve_ =
+            Image(context, t->extent_, kColourFormat, readable, VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
 
     VkAttachmentDescription attachments[3] = {};
     attachments[0].format = kColourFormat;
@@ -59,9 +62,11 @@ Result<std::unique_ptr<OffscreenTarget>> OffscreenTarget::create(Context& contex
     dependencies[0].dstSubpass = 0;
     dependencies[0].srcStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
     dependencies[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
-                                   VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
+                                   VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT |
+                                   VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
     dependencies[0].srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
-    dependencies[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
+    dependencies[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT |
+                                    VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
                                     VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT;
     // This frame's colour writes (and resolve) before the copy to the readback buffer.
     dependencies[1].srcSubpass = 0;

@@ -29,8 +29,8 @@ VkPipelineShaderStageCreateInfo stage(VkShaderStageFlagBits kind, VkShaderModule
 }  // namespace
 
 Result<std::unique_ptr<SurfaceRenderer>> SurfaceRenderer::create(Context& context, const GpuModel& model,
-                                                                 VkRenderPass renderPass,
-                                                                 VkSampleCountFlagBits samples, bool capture) {
+                                                                 VkRenderPass renderPass, VkSampleCountFlagBits samples,
+                                                                 bool capture) {
     if (!context.enabledFeatures().tessellationShader)
         return Error{"device " + context.deviceName() + " lacks tessellationShader"};
     if (capture && !context.enabledFeatures().vertexPipelineStoresAndAtomics)
@@ -52,7 +52,8 @@ Result<std::unique_ptr<SurfaceRenderer>> SurfaceRenderer::create(Context& contex
     vk::check(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &frameLayout), "vkCreateDescriptorSetLayout");
     r->frameLayout_ = vk::UniqueDescriptorSetLayout(device, frameLayout);
 
-    const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}};
+    const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
+                                           {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = 1;
     poolInfo.poolSizeCount = 2;
@@ -86,9 +87,10 @@ Result<std::unique_ptr<SurfaceRenderer>> SurfaceRenderer::create(Context& contex
     const vk::UniqueShaderModule tese =
         capture ? createShaderModule(device, surface_capture_tese) : createShaderModule(device, surface_tese);
     const vk::UniqueShaderModule frag = createShaderModule(device, surface_frag);
-    const VkPipelineShaderStageCreateInfo stages[4] = {
-        stage(VK_SHADER_STAGE_VERTEX_BIT, vert.get()), stage(VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT, tesc.get()),
-        stage(VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT, tese.get()), stage(VK_SHADER_STAGE_FRAGMENT_BIT, frag.get())};
+    const VkPipelineShaderStageCreateInfo stages[4] = {stage(VK_SHADER_STAGE_VERTEX_BIT, vert.get()),
+                                                       stage(VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT, tesc.get()),
+                                                       stage(VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT, tese.get()),
+                                                       stage(VK_SHADER_STAGE_FRAGMENT_BIT, frag.get())};
 
     VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
@@ -110,8 +112,8 @@ Result<std::unique_ptr<SurfaceRenderer>> SurfaceRenderer::create(Context& contex
     depth.depthWriteEnable = VK_TRUE;
     depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
     VkPipelineColorBlendAttachmentState blendAttachment{};
-    blendAttachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
-                                     VK_COLOR_COMPONENT_A_BIT;
+    blendAttachment.colorWriteMask =
+        VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
     VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     blend.attachmentCount = 1;
     blend.pAttachments = &blendAttachment;

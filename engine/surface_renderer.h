@@ -14,9 +14,9 @@
 namespace mf {
 
 struct Tessellation {
-    int fixedLevel = 16;              // 1..64; 0 selects adaptive
-    float targetEdgePixels = 16.0f;   // adaptive: wanted screen length of a tessellated edge
-    int maxLevel = 64;                // adaptive: upper bound
+    int fixedLevel = 16;             // 1..64; 0 selects adaptive
+    float targetEdgePixels = 16.0f;  // adaptive: wanted screen length of a tessellated edge
+    int maxLevel = 64;               // adaptive: upper bound
 };
 
 struct Lighting {

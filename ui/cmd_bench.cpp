@@ -15,6 +15,7 @@
 #include <fstream>
 #include <functional>
 #include <random>
+#include <stdexcept>
 #include <thread>
 
 namespace mf::cli {
@@ -34,12 +35,13 @@ EvalFigures benchGrid(const Surface<double>& surface, int grid, int threads) {
     const Surface<T> s = castSurface<T>(surface);
     const auto prepareStart = Clock::now();
     auto evaluator = SurfaceGridEvaluator<T>::create(s, params, params);
+    if (!evaluator) throw std::runtime_error(evaluator.error().message);  // the benchmark surface is valid
     EvalFigures f;
     f.prepareMs = std::chrono::duration<double, std::milli>(Clock::now() - prepareStart).count();
     std::vector<Vec3<T>> positions(evaluator->numPoints()), normals(evaluator->numPoints());
     const double points = static_cast<double>(evaluator->numPoints());
-    const Timing p = measure([&] { evaluator->positions(positions, threads); });
-    const Timing pn = measure([&] { evaluator->positionsNormals(positions, normals, threads); });
+    const Timing p = measure([&] { (void)evaluator->positions(positions, threads); });
+    const Timing pn = measure([&] { (void)evaluator->positionsNormals(positions, normals, threads); });
     f.positions = points / p.medianSeconds;
     f.positionsBest = points / p.bestSeconds;
     f.positionsNormals = points / pn.medianSeconds;

@@ -16,8 +16,8 @@
 namespace mf::cli {
 namespace {
 
-constexpr int kGrid = 512;      // compute and CPU grid per surface, as bench cpu-eval
-constexpr int kEditGrid = 64;   // the compute grid an editor would use per surface
+constexpr int kGrid = 512;     // compute and CPU grid per surface, as bench cpu-eval
+constexpr int kEditGrid = 64;  // the compute grid an editor would use per surface
 constexpr int kDefaultLevel = 16;
 
 struct RenderFigure {
@@ -29,7 +29,8 @@ struct RenderFigure {
 
 // Tessellated frames at 1280 x 720 with MSAA: median frame time (record, submit, wait) and the
 // pipeline-statistics counts of one frame.
-RenderFigure benchFrames(Context& context, const GpuModel& model, std::span<const Surface<double>> surfaces, int level) {
+RenderFigure benchFrames(Context& context, const GpuModel& model, std::span<const Surface<double>> surfaces,
+                         int level) {
     auto target = OffscreenTarget::create(context, 1280, 720, 4);
     auto renderer = SurfaceRenderer::create(context, model, (*target)->renderPass(), (*target)->samples());
     if (!target || !renderer) throw vk::VulkanError("creating the renderer", VK_ERROR_INITIALIZATION_FAILED);
@@ -86,7 +87,8 @@ int benchGpu(CommandArgs args) {
 
     std::vector<Surface<double>> surfaces;
     std::string modelName = "benchmark surface 8 x 8";
-    if (modelPath.empty() && std::filesystem::exists(MIMICFACE_GENERIC_FACE_ZSM)) modelPath = MIMICFACE_GENERIC_FACE_ZSM;
+    if (modelPath.empty() && std::filesystem::exists(MIMICFACE_GENERIC_FACE_ZSM))
+        modelPath = MIMICFACE_GENERIC_FACE_ZSM;
     if (!modelPath.empty()) {
         auto model = readZsm(modelPath);
         if (!model) {
@@ -118,14 +120,16 @@ int benchGpu(CommandArgs args) {
     std::vector<SurfaceGridEvaluator<float>> cpu;
     for (const auto& s : surfaces) {
         const Surface<float> f = castSurface<float>(s);
-        for (int i = 0; i < kGrid; ++i) params[static_cast<size_t>(i)] = f.uStart() + (f.uEnd() - f.uStart()) * i / (kGrid - 1);
+        for (int i = 0; i < kGrid; ++i)
+            params[static_cast<size_t>(i)] = f.uStart() + (f.uEnd() - f.uStart()) * i / (kGrid - 1);
         std::vector<float> vparams(kGrid);
-        for (int j = 0; j < kGrid; ++j) vparams[static_cast<size_t>(j)] = f.vStart() + (f.vEnd() - f.vStart()) * j / (kGrid - 1);
+        for (int j = 0; j < kGrid; ++j)
+            vparams[static_cast<size_t>(j)] = f.vStart() + (f.vEnd() - f.vStart()) * j / (kGrid - 1);
         cpu.push_back(*SurfaceGridEvaluator<float>::create(f, params, vparams));
     }
     std::vector<Vec3<float>> positions(kGrid * kGrid), normals(kGrid * kGrid);
     const Timing cpuTime = measure([&] {
-        for (const auto& e : cpu) e.positionsNormals(positions, normals);
+        for (const auto& e : cpu) (void)e.positionsNormals(positions, normals);
     });
 
     // Edit to result: one control point moved, uploaded, and the editing grid re-evaluated.

@@ -51,7 +51,8 @@ int runRender(CommandArgs args) {
         auto v = parseView(view);
         if (!v) throw UsageError("--view: " + v.error().message);
         request.view = *v;
-        request.tessellation.fixedLevel = tess == "adaptive" ? 0 : static_cast<int>(parseInteger(tess, "--tess", 1, 64));
+        request.tessellation.fixedLevel =
+            tess == "adaptive" ? 0 : static_cast<int>(parseInteger(tess, "--tess", 1, 64));
         if (!wire.empty()) request.wireframePixels = static_cast<float>(parseDouble(wire, "--wire"));
     } catch (const UsageError& e) {
         std::fprintf(stderr, "mimicface render: %s\n\n%s", e.what(), parser.usage().c_str());

@@ -70,15 +70,18 @@ TEST_CASE("the GPU model refuses what it cannot hold", "[engine][gpu-model]") {
     auto surfaces = test::sheetModel();
     CHECK(GpuModel::create(*context, {}).error().message == "no surfaces to put on the GPU");
     surfaces[1].at(0, 0).w = 0;
-    CHECK(GpuModel::create(*context, surfaces).error().message.find("surface 1: control point (0,0) has weight 0") == 0);
+    CHECK(GpuModel::create(*context, surfaces).error().message.find("surface 1: control point (0,0) has weight 0") ==
+          0);
     surfaces[1].at(0, 0).w = 1;
     auto model = GpuModel::create(*context, surfaces);
     REQUIRE(model.ok());
-    CHECK(ComputeEvaluator::create(*context, **model, 1, 9).error().message.find("outside 2..4096") != std::string::npos);
+    CHECK(ComputeEvaluator::create(*context, **model, 1, 9).error().message.find("outside 2..4096") !=
+          std::string::npos);
     const std::vector<Vec4<double>> two(2, Vec4<double>(0, 0, 0, 1));
     CHECK((*model)->updateControlPoints(9, 0, two).message() == "surface 9 does not exist");
-    CHECK((*model)->updateControlPoints(0, surfaces[0].rows * surfaces[0].cols - 1, two).message().find("outside the") !=
-          std::string::npos);
+    CHECK(
+        (*model)->updateControlPoints(0, surfaces[0].rows * surfaces[0].cols - 1, two).message().find("outside the") !=
+        std::string::npos);
     const std::vector<Vec4<double>> bad(1, Vec4<double>(0, 0, 0, -1));
     CHECK((*model)->updateControlPoints(0, 0, bad).message().find("weight > 0") != std::string::npos);
     test::requireNoValidationErrors(*context);
@@ -86,7 +89,7 @@ TEST_CASE("the GPU model refuses what it cannot hold", "[engine][gpu-model]") {
 
 TEST_CASE("the patch table has one patch per non-empty knot span", "[engine][gpu-model]") {
     auto context = test::gpuTestContext();
-    Surface<double> s = test::sheetModel()[0];  // bicubic
+    Surface<double> s = test::sheetModel()[0];           // bicubic
     s.knotsU = {0, 0, 0, 0, 0.3, 0.3, 0.6, 1, 1, 1, 1};  // 7 rows: spans [0,.3), [.3,.6), [.6,1)
     s.rows = 7;
     s.knotsV = clampedUniformKnots<double>(s.cols, 3);  // every v-span non-empty

@@ -100,12 +100,14 @@ TEST_CASE("patches sharing an edge produce bitwise identical vertices along it",
         for (size_t b = 0; b < patches.size(); ++b) {
             const gpu::GpuPatch &pa = patches[a], &pb = patches[b];
             if (pa.surface != pb.surface) continue;
-            const bool uNeighbour = pa.spanV == pb.spanV && pb.spanU > pa.spanU &&
-                                    surfaces[static_cast<size_t>(pa.surface)].knotsU[static_cast<size_t>(pa.spanU + 1)] ==
-                                        surfaces[static_cast<size_t>(pb.surface)].knotsU[static_cast<size_t>(pb.spanU)];
-            const bool vNeighbour = pa.spanU == pb.spanU && pb.spanV > pa.spanV &&
-                                    surfaces[static_cast<size_t>(pa.surface)].knotsV[static_cast<size_t>(pa.spanV + 1)] ==
-                                        surfaces[static_cast<size_t>(pb.surface)].knotsV[static_cast<size_t>(pb.spanV)];
+            const bool uNeighbour =
+                pa.spanV == pb.spanV && pb.spanU > pa.spanU &&
+                surfaces[static_cast<size_t>(pa.surface)].knotsU[static_cast<size_t>(pa.spanU + 1)] ==
+                    surfaces[static_cast<size_t>(pb.surface)].knotsU[static_cast<size_t>(pb.spanU)];
+            const bool vNeighbour =
+                pa.spanU == pb.spanU && pb.spanV > pa.spanV &&
+                surfaces[static_cast<size_t>(pa.surface)].knotsV[static_cast<size_t>(pa.spanV + 1)] ==
+                    surfaces[static_cast<size_t>(pb.surface)].knotsV[static_cast<size_t>(pb.spanV)];
             if (!uNeighbour && !vNeighbour) continue;
             ++sharedEdges;
             for (int k = 0; k <= level; ++k) {
