@@ -17,9 +17,15 @@ struct GpuSurface {
     int firstPatch;     // first of its patches in the patch table
     int patchesU;       // non-empty knot spans along u
     int patchesV;       // and along v
-    int reserved0;
-    int reserved1;
+    int flags;          // kSurfaceMayDegenerate: neighbouring control points coincide somewhere
+    float diagonal;     // of the control points' bounding box, for the degenerate-normal test
 };
+
+// Set when neighbouring control points coincide (a collapsed edge or corner, where dS/du x dS/dv
+// vanishes): only such surfaces apply the degenerate-normal rule, which costs the evaluators
+// dearly. (A fold of an otherwise regular net can also make the normal vanish; the GPU then
+// normalises what it has, where the CPU reference would nudge.)
+const int kSurfaceMayDegenerate = 1;
 
 // One patch of the tessellation pipeline: a non-empty knot span (u-span x v-span) of a surface,
 // whose (degreeU + 1) x (degreeV + 1) control window starts at (spanU - degreeU, spanV - degreeV).

@@ -39,6 +39,21 @@ void writeStorageSet(VkDevice device, VkDescriptorSet set, std::span<const Buffe
     vkUpdateDescriptorSets(device, static_cast<uint32_t>(writes.size()), writes.data(), 0, nullptr);
 }
 
+namespace {
+
+// Whether two neighbouring control points (along u or v) coincide: collapsed edges and corners.
+bool mayDegenerate(const Surface<double>& s) {
+    for (int i = 0; i < s.rows; ++i)
+        for (int j = 0; j < s.cols; ++j) {
+            const Vec3<double> p = cartesian(s.at(i, j));
+            if (i + 1 < s.rows && p == cartesian(s.at(i + 1, j))) return true;
+            if (j + 1 < s.cols && p == cartesian(s.at(i, j + 1))) return true;
+        }
+    return false;
+}
+
+}  // namespace
+
 Result<std::unique_ptr<GpuModel>> GpuModel::create(Context& context, std::span<const Surface<double>> surfaces) {
     if (surfaces.empty()) return Error{"no surfaces to put on the GPU"};
     std::unique_ptr<GpuModel> m(new GpuModel(context));
@@ -60,6 +75,8 @@ Result<std::unique_ptr<GpuModel>> GpuModel::create(Context& context, std::span<c
         g.knotVOffset = static_cast<int>(knots.size());
         knots.insert(knots.end(), s.knotsV.begin(), s.knotsV.end());
         for (const auto& p : s.controlPoints) controls.emplace_back(p);
+        g.flags = mayDegenerate(s) ? gpu::kSurfaceMayDegenerate : 0;
+        g.diagonal = static_cast<float>(controlNetDiagonal(s));
         g.firstPatch = static_cast<int>(m->patches_.size());
         for (int su = s.degreeU; su < s.rows; ++su) {
             if (!(s.knotsU[static_cast<size_t>(su)] < s.knotsU[static_cast<size_t>(su + 1)])) continue;

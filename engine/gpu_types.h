@@ -9,6 +9,7 @@
 namespace mf::gpu {
 using vec4 = glm::vec4;
 using mat4 = glm::mat4;
+// GLSL's `const int` is a constant in C++ too.
 #include "engine/gpu_layout.h"
 
 static_assert(sizeof(GpuSurface) == 48);

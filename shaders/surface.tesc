@@ -1,7 +1,7 @@
 #version 450
 // Tessellation levels of one patch (a knot span). An edge's level depends only on that edge: in
 // adaptive mode, on the screen-space length of the polyline through its two corners and its
-// midpoint, evaluated by parameter (with a span search, not the patch's span), so the two patches
+// midpoint, evaluated by parameter (the span found from it, mfFindSpanFrom), so the two patches
 // sharing an edge compute the same level from the same arithmetic and meet without cracks.
 #extension GL_GOOGLE_include_directive : require
 #include "engine/gpu_layout.h"
@@ -13,10 +13,12 @@ layout(location = 0) in int patchIndex[];
 layout(location = 0) patch out int tessPatch;
 layout(location = 1) patch out vec2 tessLevels;  // inner levels, for the wireframe
 
-// Screen position (pixels) of the surface point at (u, v); w <= 0 marks a point behind the eye.
-vec3 toScreen(GpuSurface s, vec2 uv) {
+// Screen position (pixels) of the surface point at (u, v) of the patch; w <= 0 marks a point
+// behind the eye.
+vec3 toScreen(GpuSurface s, GpuPatch p, vec2 uv) {
     vec3 position, normal;
-    evaluateSurface(s, uv.x, uv.y, position, normal);
+    evaluateInSpan(s, mfFindSpanFrom(s.rows - 1, p.spanU, uv.x, s.knotUOffset),
+                   mfFindSpanFrom(s.cols - 1, p.spanV, uv.y, s.knotVOffset), uv.x, uv.y, position, normal);
     vec4 clip = frame.viewProjection * vec4(position, 1.0);
     return vec3((clip.xy / clip.w * 0.5 + 0.5) * frame.viewport.xy, clip.w);
 }
@@ -46,7 +48,7 @@ void main() {
             bool behind = false;
             vec3 previous = vec3(0.0);
             for (int k = 0; k < 3; ++k) {
-                vec3 point = toScreen(s, edges[e][k]);
+                vec3 point = toScreen(s, p, edges[e][k]);
                 behind = behind || point.z <= 0.0;
                 if (k > 0) pixels += length(point.xy - previous.xy);
                 previous = point;

@@ -1,8 +1,8 @@
 #version 450
 // Evaluates the rational surface at the tessellated parameters of one patch with analytic
 // normals (shaders/surface_eval.glsl, the shared basis source). Parameters come from the
-// patch's knot interval; evaluation searches the span from the parameter, so a vertex on an edge
-// shared by two patches is computed identically by both. With -DMF_CAPTURE, every vertex is also
+// patch's knot interval; the span is found from the parameter (mfFindSpanFrom), so a vertex on an
+// edge shared by two patches is computed identically by both. With -DMF_CAPTURE, every vertex is also
 // written to a storage buffer (fixed level L: index patch * (L+1)^2 + i * (L+1) + j) for the
 // GPU/CPU parity tests.
 #extension GL_GOOGLE_include_directive : require
@@ -30,7 +30,8 @@ void main() {
     float u = t.x == 1.0 ? u1 : mix(u0, u1, t.x);
     float v = t.y == 1.0 ? v1 : mix(v0, v1, t.y);
     vec3 position, normal;
-    evaluateSurface(s, u, v, position, normal);
+    evaluateInSpan(s, mfFindSpanFrom(s.rows - 1, p.spanU, u, s.knotUOffset),
+                   mfFindSpanFrom(s.cols - 1, p.spanV, v, s.knotVOffset), u, v, position, normal);
     worldPosition = position;
     worldNormal = normal;
     gridCoord = t * tessLevels;

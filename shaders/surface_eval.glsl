@@ -13,21 +13,22 @@ layout(std430, set = 0, binding = 3) readonly buffer Patches { GpuPatch patches[
 #define MF_MAX_DERIV 1
 #include "core/nurbs/shared_basis.h"
 
-// Homogeneous point and first partial derivatives at (u, v) inside the knot span (spanU, spanV).
-void evaluateHomogeneous(GpuSurface s, int spanU, int spanV, float u, float v, out vec4 point, out vec4 du,
-                         out vec4 dv) {
+// Homogeneous point and first partial derivatives at (u, v) inside the knot span (spanU, spanV),
+// for degrees p, q (the surface's).
+void evaluateHomogeneousOfDegree(GpuSurface s, int p, int q, int spanU, int spanV, float u, float v, out vec4 point,
+                                 out vec4 du, out vec4 dv) {
     float nu[MF_MAX_DERIV + 1][MF_MAX_ORDER];
     float nv[MF_MAX_DERIV + 1][MF_MAX_ORDER];
-    mfBasisDerivs(spanU, u, s.degreeU, 1, s.knotUOffset, nu);
-    mfBasisDerivs(spanV, v, s.degreeV, 1, s.knotVOffset, nv);
+    mfBasisDerivs(spanU, u, p, 1, s.knotUOffset, nu);
+    mfBasisDerivs(spanV, v, q, 1, s.knotVOffset, nv);
     point = vec4(0.0);
     du = vec4(0.0);
     dv = vec4(0.0);
-    for (int k = 0; k <= s.degreeU; ++k) {
-        int rowStart = s.controlOffset + (spanU - s.degreeU + k) * s.cols + spanV - s.degreeV;
+    for (int k = 0; k <= p; ++k) {
+        int rowStart = s.controlOffset + (spanU - p + k) * s.cols + spanV - q;
         vec4 row = vec4(0.0);
         vec4 rowDv = vec4(0.0);
-        for (int l = 0; l <= s.degreeV; ++l) {
+        for (int l = 0; l <= q; ++l) {
             vec4 p = controlPoints[rowStart + l];
             row += nv[0][l] * p;
             rowDv += nv[1][l] * p;
@@ -38,6 +39,16 @@ void evaluateHomogeneous(GpuSurface s, int spanU, int spanV, float u, float v, o
     }
 }
 
+void evaluateHomogeneous(GpuSurface s, int spanU, int spanV, float u, float v, out vec4 point, out vec4 du,
+                         out vec4 dv) {
+    // Bicubic, as every face surface: with constant degrees the compiler unrolls the basis and the
+    // blend completely and keeps them in registers (several times faster on lavapipe).
+    if (s.degreeU == 3 && s.degreeV == 3)
+        evaluateHomogeneousOfDegree(s, 3, 3, spanU, spanV, u, v, point, du, dv);
+    else
+        evaluateHomogeneousOfDegree(s, s.degreeU, s.degreeV, spanU, spanV, u, v, point, du, dv);
+}
+
 // w dS/du x w dS/dv at a point of known position (the common factor 1/w^2 does not change the
 // direction).
 vec3 unnormalisedNormal(vec4 point, vec4 du, vec4 dv, vec3 position, out vec3 tu, out vec3 tv) {
@@ -46,16 +57,29 @@ vec3 unnormalisedNormal(vec4 point, vec4 du, vec4 dv, vec3 position, out vec3 tu
     return cross(tu, tv);
 }
 
+// core/nurbs/surface.h's normalIsDegenerate for w dS/du, w dS/dv and their cross product, in float.
+bool normalIsDegenerate(GpuSurface s, vec3 cross, vec3 tu, vec3 tv, float w) {
+    const float relative2 = 4096.0 * 1.4210855e-14;  // (64 eps)^2
+    const float absolute2 = 1.1920929e-7;            // sqrt(eps)^2
+    float uRange = knotValues[s.knotUOffset + s.rows] - knotValues[s.knotUOffset + s.degreeU];
+    float vRange = knotValues[s.knotVOffset + s.cols] - knotValues[s.knotVOffset + s.degreeV];
+    float w2 = 1.0 / (w * w);
+    float du2 = dot(tu, tu) * w2, dv2 = dot(tv, tv) * w2, diagonal2 = s.diagonal * s.diagonal;
+    return !(dot(cross, cross) * w2 * w2 > relative2 * du2 * dv2) || !(du2 * uRange * uRange > absolute2 * diagonal2) ||
+           !(dv2 * vRange * vRange > absolute2 * diagonal2);
+}
+
 // Position and unit normal at (u, v) inside the knot span (spanU, spanV), with the CPU
 // reference's rule for collapsed edges (core/nurbs/surface.h): where dS/du x dS/dv vanishes,
-// the normal is taken at (u, v) nudged towards the domain centre by 1e-4 of the range.
+// the normal is taken at (u, v) nudged towards the domain centre by 1e-4 of the range. Only
+// surfaces flagged kSurfaceMayDegenerate (coincident neighbouring control points) check.
 void evaluateInSpan(GpuSurface s, int spanU, int spanV, float u, float v, out vec3 position, out vec3 normal) {
     vec4 point, du, dv;
     evaluateHomogeneous(s, spanU, spanV, u, v, point, du, dv);
     position = point.xyz / point.w;
     vec3 tu, tv;
     vec3 n = unnormalisedNormal(point, du, dv, position, tu, tv);
-    if (!(dot(n, n) > 4096.0 * 1.4210855e-14 * dot(tu, tu) * dot(tv, tv))) {
+    if ((s.flags & kSurfaceMayDegenerate) != 0 && normalIsDegenerate(s, n, tu, tv, point.w)) {
         float u0 = knotValues[s.knotUOffset + s.degreeU], u1 = knotValues[s.knotUOffset + s.rows];
         float v0 = knotValues[s.knotVOffset + s.degreeV], v1 = knotValues[s.knotVOffset + s.cols];
         float nudgedU = u + ((u0 + u1) * 0.5 - u) * 2e-4;

@@ -32,6 +32,12 @@ int findSpan(std::span<const T> knots, int p, T u) {
     return mfFindSpan(static_cast<int>(knots.size()) - p - 2, p, u, knots.data());
 }
 
+// The span of u in [knots[start], knots[start + 1]], scanning forward from `start`.
+template <class T>
+int findSpanFrom(std::span<const T> knots, int p, int start, T u) {
+    return mfFindSpanFrom(static_cast<int>(knots.size()) - p - 2, start, u, knots.data());
+}
+
 // ders[k][j] = k-th derivative of N[span - p + j] at u, k <= nDerivs <= kMaxDerivative.
 template <class T>
 void basisDerivatives(std::span<const T> knots, int span, T u, int p, int nDerivs, BasisDerivs<T>& ders) {

@@ -40,6 +40,7 @@ public:
         e.vs_.assign(vs.begin(), vs.end());
         e.tableU_ = tabulate(surface.knotsU, surface.degreeU, us);
         e.tableV_ = tabulate(surface.knotsV, surface.degreeV, vs);
+        e.diagonal_ = controlNetDiagonal(surface);
         e.runsV_ = findRuns(e.tableV_.first);
         return e;
     }
@@ -58,6 +59,7 @@ public:
         edited.controlPoints.assign(controlPoints.begin(), controlPoints.end());
         if (Status s = validateSurface(edited); !s) return s;
         surface_ = std::move(edited);
+        diagonal_ = controlNetDiagonal(surface_);
         return {};
     }
 
@@ -150,7 +152,9 @@ private:
         T* ny = nx + stride;
         T* nz = ny + stride;
         T* bad = nz + stride;  // non-zero where the normal is degenerate
-        constexpr T tolerance2 = T(64 * 64) * std::numeric_limits<T>::epsilon() * std::numeric_limits<T>::epsilon();
+        const T uRange2 = (surface_.uEnd() - surface_.uStart()) * (surface_.uEnd() - surface_.uStart());
+        const T vRange2 = (surface_.vEnd() - surface_.vStart()) * (surface_.vEnd() - surface_.vStart());
+        const T diagonal2 = diagonal_ * diagonal_;
         for (int i = rowBegin; i < rowEnd; ++i) {
             const Vec4<T>* net =
                 surface_.controlPoints.data() + static_cast<size_t>(tableU_.first[static_cast<size_t>(i)]) * cols;
@@ -200,12 +204,16 @@ private:
                         bx -= bw * x, by -= bw * y, bz -= bw * z;
                         const Pack cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
                         const Pack length2 = cx * cx + cy * cy + cz * cz;
-                        const Pack scale2 = tolerance2 * (ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz);
-                        Pack invLength = {};
-                        for (int k = 0; k < kLanes; ++k) invLength[k] = T(1) / std::sqrt(length2[k]);
+                        const Pack du2 = ax * ax + ay * ay + az * az, dv2 = bx * bx + by * by + bz * bz;
+                        Pack invLength = {}, degenerate = {};
+                        const Pack w2 = invW * invW;  // from w dS/du to dS/du, for the absolute test
+                        for (int k = 0; k < kLanes; ++k) {
+                            invLength[k] = T(1) / std::sqrt(length2[k]);
+                            degenerate[k] = normalIsDegenerate(length2[k] * w2[k] * w2[k], du2[k] * w2[k],
+                                                               dv2[k] * w2[k], uRange2, vRange2, diagonal2);
+                        }
                         store(nx + t, cx * invLength), store(ny + t, cy * invLength), store(nz + t, cz * invLength);
-                        const Pack zero = {}, one = zero + T(1);
-                        store(bad + t, length2 > scale2 ? zero : one);
+                        store(bad + t, degenerate);
                     }
                 }
             }
@@ -272,6 +280,7 @@ private:
     std::vector<T> us_, vs_;
     BasisTable tableU_, tableV_;
     std::vector<Run> runsV_;
+    T diagonal_ = 0;  // controlNetDiagonal, for the degenerate-normal test
 };
 
 }  // namespace mf

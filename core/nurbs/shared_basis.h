@@ -74,6 +74,15 @@ MF_FN int mfFindSpan(int n, int p, Real u, MF_KNOTS_PARAM) {
     return mid;
 }
 
+// The span mfFindSpan returns for u in [U[start], U[start + 1]] (a knot interval, both ends
+// included), by a short forward scan from `start`: cheaper inside a patch whose interval is known,
+// and identical at the shared end of two intervals, whichever patch asks.
+MF_FN int mfFindSpanFrom(int n, int start, Real u, MF_KNOTS_PARAM) {
+    int span = start;
+    while (span < n && MF_KNOT(span + 1) <= u) ++span;
+    return span;
+}
+
 // The NURBS Book A2.3: the p + 1 non-zero basis functions N[span - p + j], j = 0..p, at u and their
 // derivatives up to order nDerivs (<= MF_MAX_DERIV): ders[k][j] = d^k/du^k N[span - p + j](u).
 // With nDerivs = 0 it is A2.2 (values only).

@@ -7,9 +7,9 @@
 //
 // Tangent-plane convention: the normal is N = (dS/du x dS/dv) / |dS/du x dS/dv|, right-handed. For
 // S(u, v) = (u, v, 0) it is +z. The generic face orients u and v so that N points out of the face.
-// Where dS/du x dS/dv vanishes (a collapsed edge or corner, e.g. a triangular patch), the normal is
-// taken at a parameter nudged towards the domain centre by 1e-7 of its range (float: 1e-4), the
-// limit of the normal at such points to that accuracy.
+// Where dS/du x dS/dv vanishes (a collapsed edge or corner, e.g. a triangular patch; see
+// normalIsDegenerate), the normal is taken at a parameter nudged towards the domain centre by 1e-7
+// of its range (float: 1e-4), the limit of the normal at such points to that accuracy.
 
 #include "core/nurbs/basis.h"
 #include "core/nurbs/homogeneous.h"
@@ -119,11 +119,27 @@ Vec3<T> surfacePoint(const Surface<T>& s, T u, T v) {
     return surfaceDerivatives(s, u, v, 0)[0][0];
 }
 
-// Whether du x dv is too short, relative to |du| |dv|, to give a direction.
+// The diagonal of the control points' bounding box: the surface's size, for absolute tolerances.
 template <class T>
-bool normalIsDegenerate(const Vec3<T>& cross, const Vec3<T>& du, const Vec3<T>& dv) {
-    constexpr T tolerance = T(64) * std::numeric_limits<T>::epsilon();
-    return !(glm::dot(cross, cross) > tolerance * tolerance * glm::dot(du, du) * glm::dot(dv, dv));
+T controlNetDiagonal(const Surface<T>& s) {
+    Vec3<T> lo = cartesian(s.controlPoints.front()), hi = lo;
+    for (const auto& p : s.controlPoints) {
+        lo = glm::min(lo, cartesian(p));
+        hi = glm::max(hi, cartesian(p));
+    }
+    return glm::length(hi - lo);
+}
+
+// When du x dv gives no direction: du and dv (nearly) parallel, or either of them no longer than
+// rounding noise (at a collapsed edge a derivative is a sum of terms that cancel, and what
+// remains, though not zero, points anywhere). du2 = |du|^2 uRange^2 and dv2 = |dv|^2 vRange^2
+// are the derivatives' squared lengths over the whole domain, compared with the net's size.
+template <class T>
+bool normalIsDegenerate(T cross2, T du2, T dv2, T uRange2, T vRange2, T diagonal2) {
+    constexpr T relative = T(64) * std::numeric_limits<T>::epsilon();
+    const T absolute2 = std::sqrt(std::numeric_limits<T>::epsilon()) * std::sqrt(std::numeric_limits<T>::epsilon());
+    return !(cross2 > relative * relative * du2 * dv2) || !(du2 * uRange2 > absolute2 * diagonal2) ||
+           !(dv2 * vRange2 > absolute2 * diagonal2);
 }
 
 template <class T>
@@ -132,7 +148,9 @@ Vec3<T> surfaceNormal(const Surface<T>& s, T u, T v) {
     v = clampToDomain(v, s.vStart(), s.vEnd());
     auto d = surfaceDerivatives(s, u, v, 1);
     Vec3<T> n = glm::cross(d[1][0], d[0][1]);
-    if (normalIsDegenerate(n, d[1][0], d[0][1])) {
+    const T uRange = s.uEnd() - s.uStart(), vRange = s.vEnd() - s.vStart(), diagonal = controlNetDiagonal(s);
+    if (normalIsDegenerate(glm::dot(n, n), glm::dot(d[1][0], d[1][0]), glm::dot(d[0][1], d[0][1]), uRange * uRange,
+                           vRange * vRange, diagonal * diagonal)) {
         const T nudge = std::numeric_limits<T>::digits > 24 ? T(1e-7) : T(1e-4);
         const T uMid = (s.uStart() + s.uEnd()) / 2, vMid = (s.vStart() + s.vEnd()) / 2;
         u += (uMid - u) * nudge * T(2);

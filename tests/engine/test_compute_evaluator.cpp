@@ -44,6 +44,25 @@ TEST_CASE("compute evaluation matches the CPU double reference on a 65 x 65 grid
     test::requireNoValidationErrors(*context);
 }
 
+TEST_CASE("a collapsed edge gets the CPU reference's limit normals", "[engine][compute-evaluator]") {
+    auto context = test::gpuTestContext();
+    auto surfaces = test::sheetModel();
+    Surface<double>& s = surfaces[0];  // bicubic: collapse its first control row to one point
+    for (int j = 0; j < s.cols; ++j) s.at(0, j) = s.at(0, 0);
+    auto model = GpuModel::create(*context, surfaces);
+    CHECK((*model)->surface(0).flags == gpu::kSurfaceMayDegenerate);
+    CHECK((*model)->surface(1).flags == 0);
+    auto gpu = ComputeEvaluator::create(*context, **model, 33, 33);
+    (*gpu)->evaluate();
+    const test::Parity parity = compare(surfaces, **gpu, 33);
+    INFO("max position error " << parity.maxPositionError << ", normal angle " << parity.maxNormalDegrees);
+    CHECK(parity.maxPositionError <= 2e-6);
+    // At the collapsed edge both nudge towards the centre, the GPU by 1e-4 of the range (float noise
+    // forbids less), the CPU by 1e-7, and the normal turns by about 0.2 degrees per 1e-3 there.
+    CHECK(parity.maxNormalDegrees <= 0.25);
+    test::requireNoValidationErrors(*context);
+}
+
 TEST_CASE("an edit uploads its range and the next evaluation reflects it", "[engine][compute-evaluator]") {
     auto context = test::gpuTestContext();
     auto surfaces = test::sheetModel();

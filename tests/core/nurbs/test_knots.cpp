@@ -80,3 +80,12 @@ TEST_CASE("clamped uniform knots", "[nurbs][knots]") {
     CHECK(knotMultiplicity<double>(k, 0.4) == 1);
     CHECK(knotMultiplicity<double>(k, 0.3) == 0);
 }
+
+TEST_CASE("the forward span scan from a known interval agrees with the search", "[nurbs][knots]") {
+    const std::vector<double> k = {0, 0, 0, 0, 0.2, 0.5, 0.5, 0.7, 1, 1, 1, 1};  // cubic, 8 control points
+    for (int start = 3; start <= 7; ++start) {
+        if (!(k[static_cast<size_t>(start)] < k[static_cast<size_t>(start + 1)])) continue;  // empty interval
+        const double a = k[static_cast<size_t>(start)], b = k[static_cast<size_t>(start + 1)];
+        for (double u : {a, 0.5 * (a + b), b}) CHECK(findSpanFrom<double>(k, 3, start, u) == findSpan<double>(k, 3, u));
+    }
+}
