@@ -54,27 +54,16 @@ Result<std::unique_ptr<ComputeEvaluator>> ComputeEvaluator::create(Context& cont
     e->pipeline_ = vk::UniquePipeline(device, pipeline);
 
     const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = 1;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &poolSize;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    vk::check(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool), "vkCreateDescriptorPool");
-    e->pool_ = vk::UniqueDescriptorPool(device, pool);
-    VkDescriptorSetAllocateInfo allocate{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    allocate.descriptorPool = pool;
-    allocate.descriptorSetCount = 1;
-    allocate.pSetLayouts = &layouts[1];
-    vk::check(vkAllocateDescriptorSets(device, &allocate, &e->outputSet_), "vkAllocateDescriptorSets");
+    e->output_ = allocateDescriptorSet(device, layouts[1], std::span(&poolSize, 1));
     const Buffer* output[1] = {&e->vertices_};
-    writeStorageSet(device, e->outputSet_, output);
+    writeStorageSet(device, e->output_.set, output);
     return e;
 }
 
 void ComputeEvaluator::record(VkCommandBuffer cmd) const {
     GpuModel::recordUploadBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
-    const VkDescriptorSet sets[2] = {model_.descriptorSet(), outputSet_};
+    const VkDescriptorSet sets[2] = {model_.descriptorSet(), output_.set};
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 2, sets, 0, nullptr);
     const PushConstants push{gridU_, gridV_};
     vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);

@@ -35,8 +35,7 @@ private:
     vk::UniqueDescriptorSetLayout outputLayout_;
     vk::UniquePipelineLayout pipelineLayout_;
     vk::UniquePipeline pipeline_;
-    vk::UniqueDescriptorPool pool_;
-    VkDescriptorSet outputSet_ = VK_NULL_HANDLE;
+    OwnedDescriptorSet output_;
 };
 
 }  // namespace mf

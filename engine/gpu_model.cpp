@@ -39,6 +39,23 @@ void writeStorageSet(VkDevice device, VkDescriptorSet set, std::span<const Buffe
     vkUpdateDescriptorSets(device, static_cast<uint32_t>(writes.size()), writes.data(), 0, nullptr);
 }
 
+OwnedDescriptorSet allocateDescriptorSet(VkDevice device, VkDescriptorSetLayout layout,
+                                         std::span<const VkDescriptorPoolSize> sizes) {
+    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    poolInfo.maxSets = 1;
+    poolInfo.poolSizeCount = static_cast<uint32_t>(sizes.size());
+    poolInfo.pPoolSizes = sizes.data();
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    vk::check(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool), "vkCreateDescriptorPool");
+    OwnedDescriptorSet owned{vk::UniqueDescriptorPool(device, pool)};
+    VkDescriptorSetAllocateInfo allocate{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    allocate.descriptorPool = pool;
+    allocate.descriptorSetCount = 1;
+    allocate.pSetLayouts = &layout;
+    vk::check(vkAllocateDescriptorSets(device, &allocate, &owned.set), "vkAllocateDescriptorSets");
+    return owned;
+}
+
 namespace {
 
 // Whether two neighbouring control points (along u or v) coincide: collapsed edges and corners.
@@ -105,21 +122,9 @@ Result<std::unique_ptr<GpuModel>> GpuModel::create(Context& context, std::span<c
                                            VK_SHADER_STAGE_COMPUTE_BIT | VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT |
                                                VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT);
     const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindings};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = 1;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &poolSize;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    vk::check(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool), "vkCreateDescriptorPool");
-    m->pool_ = vk::UniqueDescriptorPool(device, pool);
-    VkDescriptorSetAllocateInfo allocate{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    allocate.descriptorPool = pool;
-    allocate.descriptorSetCount = 1;
-    const VkDescriptorSetLayout layout = m->setLayout_.get();
-    allocate.pSetLayouts = &layout;
-    vk::check(vkAllocateDescriptorSets(device, &allocate, &m->descriptorSet_), "vkAllocateDescriptorSets");
+    m->descriptors_ = allocateDescriptorSet(device, m->setLayout_.get(), std::span(&poolSize, 1));
     const Buffer* buffers[kBindings] = {&m->surfaceBuffer_, &m->controlBuffer_, &m->knotBuffer_, &m->patchBuffer_};
-    writeStorageSet(device, m->descriptorSet_, buffers);
+    writeStorageSet(device, m->descriptors_.set, buffers);
     return m;
 }
 

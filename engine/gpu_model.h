@@ -16,6 +16,12 @@
 
 namespace mf {
 
+// One descriptor set of `layout` from a pool of its own, sized by `sizes`.
+struct OwnedDescriptorSet {
+    vk::UniqueDescriptorPool pool;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+};
+
 class GpuModel {
 public:
     static constexpr uint32_t kBindings = 4;
@@ -33,7 +39,7 @@ public:
     const std::vector<gpu::GpuPatch>& patches() const { return patches_; }
 
     VkDescriptorSetLayout setLayout() const { return setLayout_.get(); }
-    VkDescriptorSet descriptorSet() const { return descriptorSet_; }
+    VkDescriptorSet descriptorSet() const { return descriptors_.set; }
     // A barrier making uploads visible to shader reads at `stages`; record before using the model.
     static void recordUploadBarrier(VkCommandBuffer cmd, VkPipelineStageFlags stages);
 
@@ -45,8 +51,7 @@ private:
     std::vector<gpu::GpuPatch> patches_;
     Buffer surfaceBuffer_, controlBuffer_, knotBuffer_, patchBuffer_;
     vk::UniqueDescriptorSetLayout setLayout_;
-    vk::UniqueDescriptorPool pool_;
-    VkDescriptorSet descriptorSet_ = VK_NULL_HANDLE;
+    OwnedDescriptorSet descriptors_;
 };
 
 // Shared by the evaluators: a shader module from embedded SPIR-V, and a descriptor-set layout of
@@ -55,5 +60,8 @@ vk::UniqueShaderModule createShaderModule(VkDevice device, std::span<const uint3
 vk::UniqueDescriptorSetLayout createStorageSetLayout(VkDevice device, uint32_t count, VkShaderStageFlags stages);
 // Points binding b of `set` at buffers[b], b = 0..count-1.
 void writeStorageSet(VkDevice device, VkDescriptorSet set, std::span<const Buffer* const> buffers);
+// One descriptor set of `layout` from a pool of its own, sized by `sizes`.
+OwnedDescriptorSet allocateDescriptorSet(VkDevice device, VkDescriptorSetLayout layout,
+                                         std::span<const VkDescriptorPoolSize> sizes);
 
 }  // namespace mf

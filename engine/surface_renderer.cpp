@@ -54,21 +54,10 @@ Result<std::unique_ptr<SurfaceRenderer>> SurfaceRenderer::create(Context& contex
 
     const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
                                            {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = 1;
-    poolInfo.poolSizeCount = 2;
-    poolInfo.pPoolSizes = sizes;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    vk::check(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool), "vkCreateDescriptorPool");
-    r->pool_ = vk::UniqueDescriptorPool(device, pool);
-    VkDescriptorSetAllocateInfo allocate{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    allocate.descriptorPool = pool;
-    allocate.descriptorSetCount = 1;
-    allocate.pSetLayouts = &frameLayout;
-    vk::check(vkAllocateDescriptorSets(device, &allocate, &r->frameSet_), "vkAllocateDescriptorSets");
+    r->frame_ = allocateDescriptorSet(device, frameLayout, sizes);
     VkDescriptorBufferInfo frameInfo{r->frameBuffer_.get(), 0, VK_WHOLE_SIZE};
     VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    write.dstSet = r->frameSet_;
+    write.dstSet = r->frame_.set;
     write.descriptorCount = 1;
     write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     write.pBufferInfo = &frameInfo;
@@ -156,7 +145,7 @@ void SurfaceRenderer::update(const FrameSettings& s) {
             captureBuffer_ = Buffer(context_, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Readback);
             VkDescriptorBufferInfo captureInfo{captureBuffer_.get(), 0, VK_WHOLE_SIZE};
             VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-            write.dstSet = frameSet_;
+            write.dstSet = frame_.set;
             write.dstBinding = 1;
             write.descriptorCount = 1;
             write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
@@ -180,7 +169,7 @@ void SurfaceRenderer::update(const FrameSettings& s) {
 
 void SurfaceRenderer::record(VkCommandBuffer cmd) const {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
-    const VkDescriptorSet sets[2] = {model_.descriptorSet(), frameSet_};
+    const VkDescriptorSet sets[2] = {model_.descriptorSet(), frame_.set};
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 2, sets, 0, nullptr);
     for (int first = 0; first < model_.patchCount(); first += patchesPerDraw_) {
         const int count = std::min(patchesPerDraw_, model_.patchCount() - first);

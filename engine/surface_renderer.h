@@ -60,8 +60,7 @@ private:
     int captureLevel_ = 0;
     Buffer frameBuffer_, captureBuffer_;
     vk::UniqueDescriptorSetLayout frameLayout_;
-    vk::UniqueDescriptorPool pool_;
-    VkDescriptorSet frameSet_ = VK_NULL_HANDLE;
+    OwnedDescriptorSet frame_;
     vk::UniquePipelineLayout pipelineLayout_;
     vk::UniquePipeline pipeline_;
 };
