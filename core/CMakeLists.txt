@@ -4,10 +4,19 @@ add_library(mimicface_core STATIC
   io/png_writer.cpp
   io/point_list.cpp
   io/model_text.cpp
+  io/obj_mesh.cpp
+  io/landmarks.cpp
   io/zcm.cpp
   io/zsm.cpp
   model/face_model.cpp
   model/feature_ids.cpp
+  model/segmentation.cpp
+  model/generic_face.cpp
+  model/curve_plot.cpp
+  model/surface_topology.cpp
+  model/coons_patch.cpp
+  model/generic_surfaces.cpp
+  model/surface_fit.cpp
   nurbs/interpolate.cpp
 )
 target_include_directories(mimicface_core PUBLIC ${PROJECT_SOURCE_DIR})

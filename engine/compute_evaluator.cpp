@@ -9,7 +9,6 @@
 namespace mf {
 namespace {
 
-constexpr uint32_t kGroupSize = 64;  // local_size_x of evaluate_grid.comp
 
 struct PushConstants {  // as evaluate_grid.comp's
     int gridU;
@@ -67,8 +66,8 @@ void ComputeEvaluator::record(VkCommandBuffer cmd) const {
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 2, sets, 0, nullptr);
     const PushConstants push{gridU_, gridV_};
     vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
-    const uint32_t groups = (static_cast<uint32_t>(gridU_ * gridV_) + kGroupSize - 1) / kGroupSize;
-    vkCmdDispatch(cmd, groups, static_cast<uint32_t>(model_.surfaceCount()), 1);
+    // One workgroup per grid row and surface (evaluate_grid.comp).
+    vkCmdDispatch(cmd, static_cast<uint32_t>(gridU_), static_cast<uint32_t>(model_.surfaceCount()), 1);
     VkMemoryBarrier after{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
     after.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
     after.dstAccessMask = VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_SHADER_READ_BIT |

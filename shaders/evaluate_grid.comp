@@ -1,29 +1,87 @@
 #version 450
 // The compute evaluator: every surface at every point of its parameter grid, position and unit
 // normal, with the shared basis source (core/nurbs/shared_basis.h) the CPU reference includes.
-// Dispatch: x over a surface's grid points (64 per group), y over surfaces.
+// As the CPU grid evaluator does, one workgroup takes one grid row of one surface: it blends the
+// degree + 1 control rows of its u-span into the homogeneous row curve R(v) (and dR/du) in shared
+// memory once, then each grid point costs its v-basis and a (degree + 1)-term blend.
+// Dispatch: x over grid rows, y over surfaces.
 #extension GL_GOOGLE_include_directive : require
 
 #include "engine/gpu_layout.h"
-
 #include "shaders/surface_eval.glsl"
 
-layout(local_size_x = 64) in;
+const int kGroupSize = 64;
+const int kMaxSharedColumns = 256;  // wider nets take the point-by-point path
+
+layout(local_size_x = kGroupSize) in;
 layout(std430, set = 1, binding = 0) writeonly buffer Vertices { GpuVertex vertices[]; };
 layout(push_constant) uniform Grid { int gridU; int gridV; } grid;
 
+shared vec4 rowCurve[kMaxSharedColumns];
+shared vec4 rowCurveDu[kMaxSharedColumns];
+
+float gridParameter(float start, float end, int i, int count) {
+    return i == count - 1 ? end : start + (end - start) * float(i) / float(count - 1);
+}
+
 void main() {
-    int surfaceIndex = int(gl_GlobalInvocationID.y);
+    int surfaceIndex = int(gl_WorkGroupID.y);
     GpuSurface s = surfaces[surfaceIndex];
-    int index = int(gl_GlobalInvocationID.x);
-    if (index >= grid.gridU * grid.gridV) return;
-    int i = index / grid.gridV;
-    int j = index - i * grid.gridV;
-    float u0 = knotValues[s.knotUOffset + s.degreeU], u1 = knotValues[s.knotUOffset + s.rows];
+    int i = int(gl_WorkGroupID.x);
+    int lane = int(gl_LocalInvocationID.x);
+    float u = gridParameter(knotValues[s.knotUOffset + s.degreeU], knotValues[s.knotUOffset + s.rows], i, grid.gridU);
     float v0 = knotValues[s.knotVOffset + s.degreeV], v1 = knotValues[s.knotVOffset + s.cols];
-    float u = i == grid.gridU - 1 ? u1 : u0 + (u1 - u0) * float(i) / float(grid.gridU - 1);
-    float v = j == grid.gridV - 1 ? v1 : v0 + (v1 - v0) * float(j) / float(grid.gridV - 1);
-    vec3 position, normal;
-    evaluateSurface(s, u, v, position, normal);
-    vertices[surfaceIndex * grid.gridU * grid.gridV + index] = GpuVertex(vec4(position, 1.0), vec4(normal, 0.0));
+    int rowStart = surfaceIndex * grid.gridU * grid.gridV + i * grid.gridV;
+    int spanU = mfFindSpan(s.rows - 1, s.degreeU, u, s.knotUOffset);
+
+    if (s.cols > kMaxSharedColumns) {
+        for (int j = lane; j < grid.gridV; j += kGroupSize) {
+            float v = gridParameter(v0, v1, j, grid.gridV);
+            vec3 position, normal;
+            evaluateInSpan(s, spanU, mfFindSpan(s.cols - 1, s.degreeV, v, s.knotVOffset), u, v, position, normal);
+            vertices[rowStart + j] = GpuVertex(vec4(position, 1.0), vec4(normal, 0.0));
+        }
+        return;
+    }
+
+    float nu[MF_MAX_DERIV + 1][MF_MAX_ORDER];
+    mfBasisDerivs(spanU, u, s.degreeU, 1, s.knotUOffset, nu);
+    for (int c = lane; c < s.cols; c += kGroupSize) {
+        vec4 r = vec4(0.0), ru = vec4(0.0);
+        for (int k = 0; k <= s.degreeU; ++k) {
+            vec4 p = controlPoints[s.controlOffset + (spanU - s.degreeU + k) * s.cols + c];
+            r += nu[0][k] * p;
+            ru += nu[1][k] * p;
+        }
+        rowCurve[c] = r;
+        rowCurveDu[c] = ru;
+    }
+    barrier();
+
+    for (int j = lane; j < grid.gridV; j += kGroupSize) {
+        float v = gridParameter(v0, v1, j, grid.gridV);
+        int spanV = mfFindSpan(s.cols - 1, s.degreeV, v, s.knotVOffset);
+        float nv[MF_MAX_DERIV + 1][MF_MAX_ORDER];
+        if (s.degreeV == 3)  // constant degree: the compiler unrolls the basis into registers
+            mfBasisDerivs(spanV, v, 3, 1, s.knotVOffset, nv);
+        else
+            mfBasisDerivs(spanV, v, s.degreeV, 1, s.knotVOffset, nv);
+        vec4 point = vec4(0.0), du = vec4(0.0), dv = vec4(0.0);
+        for (int l = 0; l <= s.degreeV; ++l) {
+            int c = spanV - s.degreeV + l;
+            point += nv[0][l] * rowCurve[c];
+            du += nv[0][l] * rowCurveDu[c];
+            dv += nv[1][l] * rowCurve[c];
+        }
+        vec3 position = point.xyz / point.w;
+        vec3 tu, tv;
+        vec3 n = unnormalisedNormal(point, du, dv, position, tu, tv);
+        vec3 normal;
+        if ((s.flags & kSurfaceMayDegenerate) != 0 && normalIsDegenerate(s, n, tu, tv, point.w)) {
+            evaluateInSpan(s, spanU, spanV, u, v, position, normal);  // applies the nudge rule
+        } else {
+            normal = n * inversesqrt(dot(n, n));
+        }
+        vertices[rowStart + j] = GpuVertex(vec4(position, 1.0), vec4(normal, 0.0));
+    }
 }

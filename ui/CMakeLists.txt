@@ -9,7 +9,9 @@ add_executable(mimicface
   main.cpp
   cmd_fit_curve.cpp
   cmd_check.cpp
+  bench_support.cpp
   cmd_bench.cpp
+  cmd_bench_gpu.cpp
   cmd_build_generic.cpp
   cmd_render.cpp
 )

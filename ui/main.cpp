@@ -17,7 +17,7 @@ struct Command {
 
 constexpr Command kCommands[] = {
     {"fit-curve", "Fit a cubic NURBS curve through data points (reverse computation)", mf::cli::runFitCurve},
-    {"build-generic", "Build the generic face (ZCM curves) from a scan and its segmentation", mf::cli::runBuildGeneric},
+    {"build-generic", "Build the generic face (ZCM curves, ZSM surfaces) from a scan and its segmentation", mf::cli::runBuildGeneric},
     {"check", "Validate a ZCM curve model or ZSM surface model file", mf::cli::runCheck},
     {"bench", "Run a benchmark and print its figures (cpu-eval, fit)", mf::cli::runBench},
     {"render", "Render a surface model headless to a PNG (Vulkan tessellation)", mf::cli::runRender},

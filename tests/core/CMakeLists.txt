@@ -17,13 +17,23 @@ add_executable(core_tests
   io/test_zcm.cpp
   io/test_zsm.cpp
   io/test_malformed_corpus.cpp
+  io/test_obj_mesh.cpp
+  io/test_landmarks.cpp
   model/test_feature_ids.cpp
   model/test_face_model.cpp
+  model/test_segmentation.cpp
+  model/test_generic_face.cpp
+  model/test_surface_topology.cpp
+  model/test_coons_patch.cpp
+  model/test_generic_surfaces.cpp
+  model/test_surface_fit.cpp
 )
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(core_tests PRIVATE mimicface_core ZLIB::ZLIB Catch2::Catch2WithMain)
 # The malformed ZCM/ZSM files and their expected errors (io/corpus/MANIFEST).
 target_compile_definitions(core_tests PRIVATE MIMICFACE_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/io/corpus")
+# The committed generic face assets (the scan, its segmentation, the ZCM/ZSM it builds).
+target_compile_definitions(core_tests PRIVATE MIMICFACE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 catch_discover_tests(core_tests)
 
 # libFuzzer target for the ZCM and ZSM readers: clang only, off by default (tests/fuzz/README.md).

@@ -71,3 +71,15 @@ mimicface_cli_test(NAME render.missing-model EXIT 1 MATCH "/no/model.zsm: no suc
                    COMMAND render /no/model.zsm --out ${CMAKE_CURRENT_BINARY_DIR}/never.png)
 mimicface_cli_test(NAME render.bad-device EXIT 1 MATCH "no Vulkan device matches 'no-such-gpu'"
                    COMMAND render ${PROJECT_SOURCE_DIR}/tests/core/io/data/valid_surface.zsm --out y.png --device no-such-gpu)
+
+# build-generic (the generic face from the ICT scan, assets/GENERIC_FACE.md).
+set(face ${PROJECT_SOURCE_DIR}/assets)
+mimicface_cli_test(NAME build-generic.missing-scan EXIT 2 MATCH "--scan OBJ is required" COMMAND build-generic --out x)
+mimicface_cli_test(NAME build-generic.bad-landmarks EXIT 1 MATCH "no \"landmarks_multi_pie68\" array"
+                   COMMAND build-generic --scan ${face}/third_party/ict-face/neutral_face.obj
+                           --landmarks ${face}/third_party/ict-face/LICENSE --out ${CMAKE_CURRENT_BINARY_DIR}/generic)
+mimicface_cli_test(NAME build-generic.build EXIT 0 MATCH "34 curves through .* 21 surfaces.*49 shared edges"
+                   COMMAND build-generic --scan ${face}/third_party/ict-face/neutral_face.obj
+                           --landmarks ${face}/third_party/ict-face/landmarks.json
+                           --curves ${face}/generic_face_curves.txt --surfaces ${face}/generic_face_surfaces.txt
+                           --out ${CMAKE_CURRENT_BINARY_DIR}/generic)

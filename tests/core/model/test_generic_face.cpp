@@ -1,0 +1,93 @@
+#include "core/io/atomic_file.h"
+#include "core/io/landmarks.h"
+#include "core/io/obj_mesh.h"
+#include "core/io/zcm.h"
+#include "core/model/generic_face.h"
+
+#include <catch2/catch.hpp>
+
+#include <glm/geometric.hpp>
+
+#include <set>
+
+using namespace mf;
+
+namespace {
+
+const std::string kAssets = MIMICFACE_ASSETS_DIR;
+
+struct Inputs {
+    ObjMesh scan;
+    std::vector<CurveDataPoints> segmentation;
+};
+
+const Inputs& inputs() {
+    static const Inputs in = [] {
+        auto scan = readObj(kAssets + "/third_party/ict-face/neutral_face.obj");
+        REQUIRE(scan.ok());
+        auto landmarks = readLandmarks(kAssets + "/third_party/ict-face/landmarks.json");
+        REQUIRE(landmarks.ok());
+        auto seg = readCurveSegmentation(kAssets + "/generic_face_curves.txt", *landmarks, static_cast<int>(scan->vertices.size()));
+        if (!seg) FAIL(seg.error().message);
+        return Inputs{std::move(*scan), std::move(*seg)};
+    }();
+    return in;
+}
+
+}  // namespace
+
+TEST_CASE("generic face: the committed ZCM is build-generic's output (rebuild gives identical bytes)", "[model][generic-face][assets]") {
+    auto built = buildGenericCurves(inputs().scan, inputs().segmentation);
+    if (!built) FAIL(built.error().message);
+    auto text = formatZcm(built->model);
+    REQUIRE(text.ok());
+    auto committed = readTextFile(kAssets + "/generic_face.zcm");
+    REQUIRE(committed.ok());
+    // If this fails after a deliberate change: mimicface build-generic --scan ... --out assets (assets/GENERIC_FACE.md).
+    CHECK(*committed == *text);
+}
+
+TEST_CASE("generic face: 34 curves of table 5.3, each through its data points to 1e-9 cm", "[model][generic-face][assets]") {
+    auto built = buildGenericCurves(inputs().scan, inputs().segmentation);
+    if (!built) FAIL(built.error().message);
+    auto model = readZcm(kAssets + "/generic_face.zcm");  // the committed asset itself
+    if (!model) FAIL(model.error().message);
+    REQUIRE(model->features.size() == static_cast<size_t>(kCurveFeatureCount));
+    for (int id = 0; id < kCurveFeatureCount; ++id) {
+        INFO("curve " << id << " " << featureName(CurveFeatureID{id}));
+        const CurveFeature& f = model->features[static_cast<size_t>(id)];
+        CHECK(f.description == featureDescription(CurveFeatureID{id}));
+        CHECK(f.curve.degree == 3);
+        const GenericCurve& data = built->curves[static_cast<size_t>(id)];
+        CHECK(f.curve.numControlPoints() == static_cast<int>(data.dataPoints.size()) + 2);  // the document's n = m + 2
+        double worst = 0;
+        for (size_t k = 0; k < data.dataPoints.size(); ++k)
+            worst = std::max(worst, glm::distance(curvePoint(f.curve, data.parameters[k]), data.dataPoints[k]));
+        CHECK(worst <= 1e-9);
+        CHECK(data.parameters.front() == 0.0);
+        CHECK(data.parameters.back() == 1.0);
+        for (const auto& pw : f.curve.controlPoints) CHECK(pw.w == 1.0);
+    }
+}
+
+TEST_CASE("generic face: every curve ends on a data point of another curve (shared corners)", "[model][generic-face][assets]") {
+    const auto& seg = inputs().segmentation;
+    for (const CurveDataPoints& c : seg) {
+        for (int end : {c.vertices.front(), c.vertices.back()}) {
+            INFO("curve " << c.id << " " << c.name << " end vertex " << end);
+            bool shared = false;
+            for (const CurveDataPoints& other : seg)
+                if (other.id != c.id && std::find(other.vertices.begin(), other.vertices.end(), end) != other.vertices.end())
+                    shared = true;
+            CHECK(shared);
+        }
+    }
+}
+
+TEST_CASE("generic face: the scan's bad vertex references are refused", "[model][generic-face]") {
+    std::vector<CurveDataPoints> seg = inputs().segmentation;
+    seg[5].vertices.push_back(1'000'000);
+    CHECK(buildGenericCurves(inputs().scan, seg).error().message == "curve 5: vertex 1000000 is outside the scan");
+    seg.pop_back();
+    CHECK(buildGenericCurves(inputs().scan, seg).error().message == "the segmentation has 33 curves, expected 34");
+}
