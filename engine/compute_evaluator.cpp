@@ -5,14 +5,17 @@
 #include <cstdint>
 
 #include "shaders/evaluate_grid_comp.h"
+#include "shaders/tabulate_columns_comp.h"
 
 namespace mf {
 namespace {
 
+constexpr uint32_t kTabulateGroup = 64;  // local_size_x of tabulate_columns.comp
 
-struct PushConstants {  // as evaluate_grid.comp's
+struct PushConstants {  // shaders/grid.glsl's
     int gridU;
     int gridV;
+    int surface;
 };
 
 }  // namespace
@@ -27,7 +30,9 @@ Result<std::unique_ptr<ComputeEvaluator>> ComputeEvaluator::create(Context& cont
     const VkDevice device = context.device();
     e->vertices_ = Buffer(context, static_cast<VkDeviceSize>(e->vertexCount()) * sizeof(gpu::GpuVertex),
                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, MemoryUse::GpuOnly);
-    e->outputLayout_ = createStorageSetLayout(device, 1, VK_SHADER_STAGE_COMPUTE_BIT);
+    e->columns_ = Buffer(context, static_cast<VkDeviceSize>(model.surfaceCount()) * gridV * sizeof(gpu::GpuBasisColumn),
+                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::GpuOnly);
+    e->outputLayout_ = createStorageSetLayout(device, 2, VK_SHADER_STAGE_COMPUTE_BIT);
 
     const VkDescriptorSetLayout layouts[2] = {model.setLayout(), e->outputLayout_.get()};
     const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(PushConstants)};
@@ -40,34 +45,60 @@ Result<std::unique_ptr<ComputeEvaluator>> ComputeEvaluator::create(Context& cont
     vk::check(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &pipelineLayout), "vkCreatePipelineLayout");
     e->pipelineLayout_ = vk::UniquePipelineLayout(device, pipelineLayout);
 
-    const vk::UniqueShaderModule module = createShaderModule(device, evaluate_grid_comp);
-    VkComputePipelineCreateInfo pipelineInfo{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-    pipelineInfo.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-    pipelineInfo.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-    pipelineInfo.stage.module = module.get();
-    pipelineInfo.stage.pName = "main";
-    pipelineInfo.layout = pipelineLayout;
-    VkPipeline pipeline = VK_NULL_HANDLE;
-    vk::check(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline),
-              "vkCreateComputePipelines");
-    e->pipeline_ = vk::UniquePipeline(device, pipeline);
+    auto pipeline = [&](std::span<const uint32_t> code, bool rule) {
+        const vk::UniqueShaderModule module = createShaderModule(device, code);
+        const DegenerateRuleConstant constant(rule);
+        VkComputePipelineCreateInfo pipelineInfo{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+        pipelineInfo.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+        pipelineInfo.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+        pipelineInfo.stage.module = module.get();
+        pipelineInfo.stage.pName = "main";
+        pipelineInfo.stage.pSpecializationInfo = &constant.info;
+        pipelineInfo.layout = pipelineLayout;
+        VkPipeline created = VK_NULL_HANDLE;
+        vk::check(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &created),
+                  "vkCreateComputePipelines");
+        return vk::UniquePipeline(device, created);
+    };
+    e->pipelines_[0] = pipeline(evaluate_grid_comp, false);
+    e->pipelines_[1] = pipeline(evaluate_grid_comp, true);
+    const vk::UniquePipeline tabulate = pipeline(tabulate_columns_comp, false);
 
-    const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1};
+    const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2};
     e->output_ = allocateDescriptorSet(device, layouts[1], std::span(&poolSize, 1));
-    const Buffer* output[1] = {&e->vertices_};
+    const Buffer* output[2] = {&e->vertices_, &e->columns_};
     writeStorageSet(device, e->output_.set, output);
+
+    // The grid columns' v-bases depend on the knots and the grid only, which never change: one
+    // tabulation serves every evaluation.
+    context.runOnce([&](VkCommandBuffer cmd) {
+        GpuModel::recordUploadBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tabulate.get());
+        const VkDescriptorSet sets[2] = {model.descriptorSet(), e->output_.set};
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout, 0, 2, sets, 0, nullptr);
+        for (int s = 0; s < model.surfaceCount(); ++s) {
+            const PushConstants push{gridU, gridV, s};
+            vkCmdPushConstants(cmd, pipelineLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+            vkCmdDispatch(cmd, (static_cast<uint32_t>(gridV) + kTabulateGroup - 1) / kTabulateGroup, 1, 1);
+        }
+    });
     return e;
 }
 
 void ComputeEvaluator::record(VkCommandBuffer cmd) const {
     GpuModel::recordUploadBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
     const VkDescriptorSet sets[2] = {model_.descriptorSet(), output_.set};
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 2, sets, 0, nullptr);
-    const PushConstants push{gridU_, gridV_};
-    vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
-    // One workgroup per grid row and surface (evaluate_grid.comp).
-    vkCmdDispatch(cmd, static_cast<uint32_t>(gridU_), static_cast<uint32_t>(model_.surfaceCount()), 1);
+    // One dispatch per surface, with the pipeline variant it needs; one workgroup per grid row.
+    int bound = -1;
+    for (int s = 0; s < model_.surfaceCount(); ++s) {
+        const int rule = needsDegenerateRule(model_.surface(s)) ? 1 : 0;
+        if (rule != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines_[rule].get());
+        bound = rule;
+        const PushConstants push{gridU_, gridV_, s};
+        vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+        vkCmdDispatch(cmd, static_cast<uint32_t>(gridU_), 1, 1);
+    }
     VkMemoryBarrier after{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
     after.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
     after.dstAccessMask = VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_SHADER_READ_BIT |

@@ -1,7 +1,9 @@
 #pragma once
-// The GPU compute evaluator: one dispatch evaluates every surface of a GpuModel on a gridU x gridV
-// parameter grid (uniform over each surface's domain) into a vertex buffer of positions and unit
-// normals (shaders/evaluate_grid.comp); vertex (i, j) of surface s is s * gridU * gridV + i * gridV + j.
+// The GPU compute evaluator: evaluates every surface of a GpuModel on a gridU x gridV parameter grid
+// (uniform over each surface's domain) into a vertex buffer of positions and unit normals; vertex
+// (i, j) of surface s is s * gridU * gridV + i * gridV + j. The grid columns' v-bases are
+// tabulated once at creation (shaders/tabulate_columns.comp); each evaluation then runs one
+// workgroup per grid row (shaders/evaluate_grid.comp).
 
 #include "engine/gpu_model.h"
 
@@ -32,9 +34,10 @@ private:
     const GpuModel& model_;
     int gridU_ = 0, gridV_ = 0;
     Buffer vertices_;
+    Buffer columns_;  // GpuBasisColumn per surface and grid column, tabulated at creation
     vk::UniqueDescriptorSetLayout outputLayout_;
     vk::UniquePipelineLayout pipelineLayout_;
-    vk::UniquePipeline pipeline_;
+    vk::UniquePipeline pipelines_[2];  // without and with the degenerate-normal rule
     OwnedDescriptorSet output_;
 };
 

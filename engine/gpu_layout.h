@@ -36,6 +36,17 @@ struct GpuPatch {
     int reserved;
 };
 
+// The v-basis of one grid column of the compute evaluator, tabulated once per surface: the
+// degree + 1 non-zero basis functions of the column's span, their first derivatives, the span.
+struct GpuBasisColumn {
+    vec4 values;
+    vec4 derivs;
+    int span;
+    int reserved0;
+    int reserved1;
+    int reserved2;
+};
+
 // An evaluated surface point: position (w = 1) and unit normal (w = 0).
 struct GpuVertex {
     vec4 position;

@@ -60,6 +60,19 @@ vk::UniqueShaderModule createShaderModule(VkDevice device, std::span<const uint3
 vk::UniqueDescriptorSetLayout createStorageSetLayout(VkDevice device, uint32_t count, VkShaderStageFlags stages);
 // Points binding b of `set` at buffers[b], b = 0..count-1.
 void writeStorageSet(VkDevice device, VkDescriptorSet set, std::span<const Buffer* const> buffers);
+// The specialisation of shaders/surface_eval.glsl's kApplyDegenerateRule (constant 0): pipelines
+// come in two variants, and only surfaces flagged kSurfaceMayDegenerate use the slower one.
+struct DegenerateRuleConstant {
+    explicit DegenerateRuleConstant(bool apply) : value(apply ? VK_TRUE : VK_FALSE) {}
+    DegenerateRuleConstant(const DegenerateRuleConstant&) = delete;  // info points into this
+    VkBool32 value;
+    VkSpecializationMapEntry entry{0, 0, sizeof(VkBool32)};
+    VkSpecializationInfo info{1, &entry, sizeof(VkBool32), &value};
+};
+inline bool needsDegenerateRule(const gpu::GpuSurface& s) {
+    return (s.flags & gpu::kSurfaceMayDegenerate) != 0;
+}
+
 // One descriptor set of `layout` from a pool of its own, sized by `sizes`.
 OwnedDescriptorSet allocateDescriptorSet(VkDevice device, VkDescriptorSetLayout layout,
                                          std::span<const VkDescriptorPoolSize> sizes);

@@ -17,6 +17,8 @@ static_assert(offsetof(GpuSurface, controlOffset) == 16);
 static_assert(offsetof(GpuSurface, firstPatch) == 28);
 static_assert(offsetof(GpuSurface, patchesV) == 36);
 static_assert(sizeof(GpuPatch) == 16);
+static_assert(sizeof(GpuBasisColumn) == 48);
+static_assert(offsetof(GpuBasisColumn, span) == 32);
 static_assert(sizeof(GpuVertex) == 32);
 static_assert(offsetof(GpuVertex, normal) == 16);
 static_assert(sizeof(GpuFrame) == 176);

@@ -125,10 +125,16 @@ Result<std::unique_ptr<SurfaceRenderer>> SurfaceRenderer::create(Context& contex
     info.pDynamicState = &dynamic;
     info.layout = pipelineLayout;
     info.renderPass = renderPass;
-    VkPipeline pipeline = VK_NULL_HANDLE;
-    vk::check(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
-              "vkCreateGraphicsPipelines");
-    r->pipeline_ = vk::UniquePipeline(device, pipeline);
+    for (bool rule : {false, true}) {
+        const DegenerateRuleConstant constant(rule);
+        VkPipelineShaderStageCreateInfo specialised[4] = {stages[0], stages[1], stages[2], stages[3]};
+        specialised[1].pSpecializationInfo = specialised[2].pSpecializationInfo = &constant.info;
+        info.pStages = specialised;
+        VkPipeline pipeline = VK_NULL_HANDLE;
+        vk::check(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
+                  "vkCreateGraphicsPipelines");
+        r->pipelines_[rule] = vk::UniquePipeline(device, pipeline);
+    }
     return r;
 }
 
@@ -168,12 +174,20 @@ void SurfaceRenderer::update(const FrameSettings& s) {
 }
 
 void SurfaceRenderer::record(VkCommandBuffer cmd) const {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
     const VkDescriptorSet sets[2] = {model_.descriptorSet(), frame_.set};
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 2, sets, 0, nullptr);
-    for (int first = 0; first < model_.patchCount(); first += patchesPerDraw_) {
-        const int count = std::min(patchesPerDraw_, model_.patchCount() - first);
-        vkCmdDraw(cmd, static_cast<uint32_t>(count), 1, static_cast<uint32_t>(first), 0);
+    // Surface by surface with the pipeline variant it needs, in draws of at most patchesPerDraw_.
+    int bound = -1;
+    for (int s = 0; s < model_.surfaceCount(); ++s) {
+        const gpu::GpuSurface& surface = model_.surface(s);
+        const int rule = needsDegenerateRule(surface) ? 1 : 0;
+        if (rule != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[rule].get());
+        bound = rule;
+        const int end = surface.firstPatch + surface.patchesU * surface.patchesV;
+        for (int first = surface.firstPatch; first < end; first += patchesPerDraw_) {
+            const int count = std::min(patchesPerDraw_, end - first);
+            vkCmdDraw(cmd, static_cast<uint32_t>(count), 1, static_cast<uint32_t>(first), 0);
+        }
     }
 }
 

@@ -62,7 +62,7 @@ private:
     vk::UniqueDescriptorSetLayout frameLayout_;
     OwnedDescriptorSet frame_;
     vk::UniquePipelineLayout pipelineLayout_;
-    vk::UniquePipeline pipeline_;
+    vk::UniquePipeline pipelines_[2];  // without and with the degenerate-normal rule
 };
 
 }  // namespace mf

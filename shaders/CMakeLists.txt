@@ -37,6 +37,7 @@ endfunction()
 mimicface_add_shader(SOURCE basis_check.comp)
 mimicface_add_shader(SOURCE basis_check.comp NAME basis_check_double_comp DEFINES MF_CHECK_DOUBLE)
 # The compute evaluator: every surface on a parameter grid.
+mimicface_add_shader(SOURCE tabulate_columns.comp)
 mimicface_add_shader(SOURCE evaluate_grid.comp)
 # The tessellation renderer (and the evaluation stage with vertex capture for parity tests).
 mimicface_add_shader(SOURCE surface.vert)

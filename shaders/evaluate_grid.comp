@@ -3,29 +3,27 @@
 // normal, with the shared basis source (core/nurbs/shared_basis.h) the CPU reference includes.
 // As the CPU grid evaluator does, one workgroup takes one grid row of one surface: it blends the
 // degree + 1 control rows of its u-span into the homogeneous row curve R(v) (and dR/du) in shared
-// memory once, then each grid point costs its v-basis and a (degree + 1)-term blend.
-// Dispatch: x over grid rows, y over surfaces.
+// memory once, then each grid point costs a (degree + 1)-term blend with its column's v-basis,
+// tabulated by the first pass (tabulate_columns.comp). Dispatch: x over grid rows, one surface per
+// dispatch (push constant).
 #extension GL_GOOGLE_include_directive : require
 
 #include "engine/gpu_layout.h"
 #include "shaders/surface_eval.glsl"
+#include "shaders/grid.glsl"
 
 const int kGroupSize = 64;
 const int kMaxSharedColumns = 256;  // wider nets take the point-by-point path
 
 layout(local_size_x = kGroupSize) in;
 layout(std430, set = 1, binding = 0) writeonly buffer Vertices { GpuVertex vertices[]; };
-layout(push_constant) uniform Grid { int gridU; int gridV; } grid;
+layout(std430, set = 1, binding = 1) readonly buffer Columns { GpuBasisColumn columns[]; };
 
 shared vec4 rowCurve[kMaxSharedColumns];
 shared vec4 rowCurveDu[kMaxSharedColumns];
 
-float gridParameter(float start, float end, int i, int count) {
-    return i == count - 1 ? end : start + (end - start) * float(i) / float(count - 1);
-}
-
 void main() {
-    int surfaceIndex = int(gl_WorkGroupID.y);
+    int surfaceIndex = grid.surface;
     GpuSurface s = surfaces[surfaceIndex];
     int i = int(gl_WorkGroupID.x);
     int lane = int(gl_LocalInvocationID.x);
@@ -38,7 +36,7 @@ void main() {
         for (int j = lane; j < grid.gridV; j += kGroupSize) {
             float v = gridParameter(v0, v1, j, grid.gridV);
             vec3 position, normal;
-            evaluateInSpan(s, spanU, mfFindSpan(s.cols - 1, s.degreeV, v, s.knotVOffset), u, v, position, normal);
+            evaluateInSpan(s, spanU, columns[surfaceIndex * grid.gridV + j].span, u, v, position, normal);
             vertices[rowStart + j] = GpuVertex(vec4(position, 1.0), vec4(normal, 0.0));
         }
         return;
@@ -59,25 +57,21 @@ void main() {
     barrier();
 
     for (int j = lane; j < grid.gridV; j += kGroupSize) {
-        float v = gridParameter(v0, v1, j, grid.gridV);
-        int spanV = mfFindSpan(s.cols - 1, s.degreeV, v, s.knotVOffset);
-        float nv[MF_MAX_DERIV + 1][MF_MAX_ORDER];
-        if (s.degreeV == 3)  // constant degree: the compiler unrolls the basis into registers
-            mfBasisDerivs(spanV, v, 3, 1, s.knotVOffset, nv);
-        else
-            mfBasisDerivs(spanV, v, s.degreeV, 1, s.knotVOffset, nv);
+        GpuBasisColumn column = columns[surfaceIndex * grid.gridV + j];
+        int spanV = column.span;
         vec4 point = vec4(0.0), du = vec4(0.0), dv = vec4(0.0);
         for (int l = 0; l <= s.degreeV; ++l) {
             int c = spanV - s.degreeV + l;
-            point += nv[0][l] * rowCurve[c];
-            du += nv[0][l] * rowCurveDu[c];
-            dv += nv[1][l] * rowCurve[c];
+            point += column.values[l] * rowCurve[c];
+            du += column.values[l] * rowCurveDu[c];
+            dv += column.derivs[l] * rowCurve[c];
         }
         vec3 position = point.xyz / point.w;
         vec3 tu, tv;
         vec3 n = unnormalisedNormal(point, du, dv, position, tu, tv);
         vec3 normal;
-        if ((s.flags & kSurfaceMayDegenerate) != 0 && normalIsDegenerate(s, n, tu, tv, point.w)) {
+        if (kApplyDegenerateRule && (s.flags & kSurfaceMayDegenerate) != 0 && normalIsDegenerate(s, n, tu, tv, point.w)) {
+            float v = gridParameter(v0, v1, j, grid.gridV);
             evaluateInSpan(s, spanU, spanV, u, v, position, normal);  // applies the nudge rule
         } else {
             normal = n * inversesqrt(dot(n, n));

@@ -7,6 +7,12 @@ layout(std430, set = 0, binding = 1) readonly buffer ControlPoints { vec4 contro
 layout(std430, set = 0, binding = 2) readonly buffer Knots { float knotValues[]; };
 layout(std430, set = 0, binding = 3) readonly buffer Patches { GpuPatch patches[]; };
 
+// Whether evaluation applies the degenerate-normal rule (for surfaces flagged
+// kSurfaceMayDegenerate). The engine builds each pipeline twice, and uses the one without the
+// rule wherever it can: on lavapipe the mere presence of the rule's code triples the cost of an
+// evaluation, even where no point takes it.
+layout(constant_id = 0) const bool kApplyDegenerateRule = true;
+
 #define MF_KNOTS_PARAM int knotBase
 #define MF_KNOTS_ARG knotBase
 #define MF_KNOT(i) knotValues[knotBase + (i)]
@@ -79,7 +85,7 @@ void evaluateInSpan(GpuSurface s, int spanU, int spanV, float u, float v, out ve
     position = point.xyz / point.w;
     vec3 tu, tv;
     vec3 n = unnormalisedNormal(point, du, dv, position, tu, tv);
-    if ((s.flags & kSurfaceMayDegenerate) != 0 && normalIsDegenerate(s, n, tu, tv, point.w)) {
+    if (kApplyDegenerateRule && (s.flags & kSurfaceMayDegenerate) != 0 && normalIsDegenerate(s, n, tu, tv, point.w)) {
         float u0 = knotValues[s.knotUOffset + s.degreeU], u1 = knotValues[s.knotUOffset + s.rows];
         float v0 = knotValues[s.knotVOffset + s.degreeV], v1 = knotValues[s.knotVOffset + s.cols];
         float nudgedU = u + ((u0 + u1) * 0.5 - u) * 2e-4;

@@ -16,9 +16,9 @@
 namespace mf::cli {
 namespace {
 
-constexpr int kGrid = 512;     // compute and CPU grid per surface, as bench cpu-eval
-constexpr int kEditGrid = 64;  // the compute grid an editor would use per surface
-constexpr int kDefaultLevel = 16;
+constexpr int kGrid = 512;        // compute and CPU grid per surface, as bench cpu-eval
+constexpr int kEditGrid = 64;     // the compute grid an editor would use per surface
+constexpr int kDefaultLevel = 0;  // adaptive (16 px edges): the editing default, the fastest here
 
 struct RenderFigure {
     std::string path;
