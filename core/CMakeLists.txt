@@ -12,6 +12,7 @@ add_library(mimicface_core STATIC
   model/feature_ids.cpp
   model/segmentation.cpp
   model/generic_face.cpp
+  model/morph.cpp
   model/curve_plot.cpp
   model/surface_topology.cpp
   model/coons_patch.cpp

@@ -9,6 +9,7 @@ add_library(mimicface_engine STATIC
   headless_render.cpp
   image.cpp
   memory.cpp
+  morph_blender.cpp
   offscreen_target.cpp
   surface_renderer.cpp
   vk/check.cpp

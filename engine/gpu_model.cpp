@@ -74,7 +74,7 @@ bool mayDegenerate(const Surface<double>& s) {
 Result<std::unique_ptr<GpuModel>> GpuModel::create(Context& context, std::span<const Surface<double>> surfaces) {
     if (surfaces.empty()) return Error{"no surfaces to put on the GPU"};
     std::unique_ptr<GpuModel> m(new GpuModel(context));
-    std::vector<glm::vec4> controls;
+    std::vector<glm::vec4> controls, base;
     std::vector<float> knots;
     for (size_t i = 0; i < surfaces.size(); ++i) {
         const Surface<double>& s = surfaces[i];
@@ -91,7 +91,10 @@ Result<std::unique_ptr<GpuModel>> GpuModel::create(Context& context, std::span<c
         knots.insert(knots.end(), s.knotsU.begin(), s.knotsU.end());
         g.knotVOffset = static_cast<int>(knots.size());
         knots.insert(knots.end(), s.knotsV.begin(), s.knotsV.end());
-        for (const auto& p : s.controlPoints) controls.emplace_back(p);
+        for (const auto& p : s.controlPoints) {
+            controls.emplace_back(p);
+            base.emplace_back(glm::vec3(cartesian(p)), float(p.w));
+        }
         g.flags = mayDegenerate(s) ? gpu::kSurfaceMayDegenerate : 0;
         g.diagonal = static_cast<float>(controlNetDiagonal(s));
         g.firstPatch = static_cast<int>(m->patches_.size());
@@ -109,7 +112,10 @@ Result<std::unique_ptr<GpuModel>> GpuModel::create(Context& context, std::span<c
     }
     constexpr VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     m->surfaceBuffer_ = Buffer(context, m->surfaces_.size() * sizeof(gpu::GpuSurface), storage, MemoryUse::GpuOnly);
+    m->controlPointCount_ = static_cast<int>(controls.size());
+    m->baseBuffer_ = Buffer(context, base.size() * sizeof(glm::vec4), storage, MemoryUse::GpuOnly);
     m->controlBuffer_ = Buffer(context, controls.size() * sizeof(glm::vec4), storage, MemoryUse::GpuOnly);
+    m->baseBuffer_.upload(0, std::as_bytes(std::span(base)));
     m->knotBuffer_ = Buffer(context, knots.size() * sizeof(float), storage, MemoryUse::GpuOnly);
     m->patchBuffer_ = Buffer(context, m->patches_.size() * sizeof(gpu::GpuPatch), storage, MemoryUse::GpuOnly);
     m->surfaceBuffer_.upload(0, std::as_bytes(std::span(m->surfaces_)));
@@ -138,16 +144,18 @@ Status GpuModel::updateControlPoints(int surface, int first, std::span<const Vec
     if (first < 0 || first + count > static_cast<long>(s.rows) * s.cols)
         return Error{"control points " + std::to_string(first) + " to " + std::to_string(first + count - 1) +
                      " are outside the " + std::to_string(s.rows) + " x " + std::to_string(s.cols) + " net"};
-    std::vector<glm::vec4> values;
+    std::vector<glm::vec4> values, base;
     for (size_t i = 0; i < points.size(); ++i) {
         const Vec4<double>& p = points[i];
         if (!(p.w > 0) || !std::isfinite(p.w) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
             return Error{"control point " + std::to_string(first + static_cast<long>(i)) +
                          " is not finite with a weight > 0"};
         values.emplace_back(p);
+        base.emplace_back(glm::vec3(cartesian(p)), float(p.w));
     }
-    controlBuffer_.upload(static_cast<VkDeviceSize>(s.controlOffset + first) * sizeof(glm::vec4),
-                          std::as_bytes(std::span(values)));
+    const VkDeviceSize offset = static_cast<VkDeviceSize>(s.controlOffset + first) * sizeof(glm::vec4);
+    controlBuffer_.upload(offset, std::as_bytes(std::span(values)));
+    baseBuffer_.upload(offset, std::as_bytes(std::span(base)));
     return {};
 }
 

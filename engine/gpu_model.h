@@ -30,8 +30,15 @@ public:
     static Result<std::unique_ptr<GpuModel>> create(Context& context, std::span<const Surface<double>> surfaces);
     ~GpuModel();
 
-    // Replaces control points [first, first + points.size()) (row-major) of one surface.
+    // Replaces control points [first, first + points.size()) (row-major) of one surface. With
+    // morph targets in use, the edit reaches the shaders at the next MorphBlender::record.
     Status updateControlPoints(int surface, int first, std::span<const Vec4<double>> points);
+
+    // Every surface's control points in surface order, row-major: as Cartesian (x, y, z, w), the
+    // base that morphs blend from, and as homogeneous (w x, w y, w z, w), what shaders evaluate.
+    int controlPointCount() const { return controlPointCount_; }
+    const Buffer& baseControlPoints() const { return baseBuffer_; }
+    const Buffer& controlPoints() const { return controlBuffer_; }
 
     int surfaceCount() const { return static_cast<int>(surfaces_.size()); }
     int patchCount() const { return static_cast<int>(patches_.size()); }
@@ -49,7 +56,8 @@ private:
     Context& context_;
     std::vector<gpu::GpuSurface> surfaces_;
     std::vector<gpu::GpuPatch> patches_;
-    Buffer surfaceBuffer_, controlBuffer_, knotBuffer_, patchBuffer_;
+    Buffer surfaceBuffer_, baseBuffer_, controlBuffer_, knotBuffer_, patchBuffer_;
+    int controlPointCount_ = 0;
     vk::UniqueDescriptorSetLayout setLayout_;
     OwnedDescriptorSet descriptors_;
 };

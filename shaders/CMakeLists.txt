@@ -38,6 +38,8 @@ mimicface_add_shader(SOURCE basis_check.comp)
 mimicface_add_shader(SOURCE basis_check.comp NAME basis_check_double_comp DEFINES MF_CHECK_DOUBLE)
 # The compute evaluator: every surface on a parameter grid.
 mimicface_add_shader(SOURCE tabulate_columns.comp)
+# Morph targets blended into the control points before evaluation.
+mimicface_add_shader(SOURCE morph_blend.comp)
 mimicface_add_shader(SOURCE evaluate_grid.comp)
 # The tessellation renderer (and the evaluation stage with vertex capture for parity tests).
 mimicface_add_shader(SOURCE surface.vert)

@@ -11,6 +11,7 @@ add_executable(engine_tests
   test_device_selection.cpp
   test_headless_render.cpp
   test_memory.cpp
+  test_morph_blender.cpp
   test_offscreen_target.cpp
   test_surface_renderer.cpp
 )

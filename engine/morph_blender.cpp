@@ -1,0 +1,108 @@
+#include "engine/morph_blender.h"
+
+#include "engine/vk/check.h"
+
+#include <cmath>
+#include <cstdint>
+
+#include "shaders/morph_blend_comp.h"
+
+namespace mf {
+namespace {
+
+constexpr uint32_t kGroupSize = 64;  // local_size_x of morph_blend.comp
+
+struct PushConstants {  // as morph_blend.comp's
+    int count;
+    int targets;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<MorphBlender>> MorphBlender::create(Context& context, GpuModel& model,
+                                                           std::span<const DeltaNet> deltas) {
+    if (deltas.empty()) return Error{"no morph targets"};
+    const size_t count = static_cast<size_t>(model.controlPointCount());
+    std::vector<glm::vec4> packed;
+    packed.reserve(deltas.size() * count);
+    for (size_t k = 0; k < deltas.size(); ++k) {
+        if (deltas[k].size() != count)
+            return Error{"morph target " + std::to_string(k) + " has " + std::to_string(deltas[k].size()) +
+                         " deltas for " + std::to_string(count) + " control points"};
+        for (const glm::dvec4& d : deltas[k]) {
+            if (!std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.z) || !std::isfinite(d.w))
+                return Error{"morph target " + std::to_string(k) + " has a non-finite delta"};
+            packed.emplace_back(d);
+        }
+    }
+    std::unique_ptr<MorphBlender> b(new MorphBlender(context, model));
+    b->targets_ = static_cast<int>(deltas.size());
+    const VkDevice device = context.device();
+    b->deltas_ =
+        Buffer(context, packed.size() * sizeof(glm::vec4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::GpuOnly);
+    b->deltas_.upload(0, std::as_bytes(std::span(packed)));
+    b->weights_ = Buffer(context, deltas.size() * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Upload);
+    const std::vector<double> zeros(deltas.size(), 0.0);
+    if (Status s = b->setWeights(zeros); !s) return s.error();
+
+    b->setLayout_ = createStorageSetLayout(device, 4, VK_SHADER_STAGE_COMPUTE_BIT);
+    const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4};
+    b->set_ = allocateDescriptorSet(device, b->setLayout_.get(), std::span(&poolSize, 1));
+    const Buffer* buffers[4] = {&model.baseControlPoints(), &b->deltas_, &b->weights_, &model.controlPoints()};
+    writeStorageSet(device, b->set_.set, buffers);
+
+    const VkDescriptorSetLayout layout = b->setLayout_.get();
+    const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(PushConstants)};
+    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layoutInfo.setLayoutCount = 1;
+    layoutInfo.pSetLayouts = &layout;
+    layoutInfo.pushConstantRangeCount = 1;
+    layoutInfo.pPushConstantRanges = &push;
+    VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
+    vk::check(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &pipelineLayout), "vkCreatePipelineLayout");
+    b->pipelineLayout_ = vk::UniquePipelineLayout(device, pipelineLayout);
+    const vk::UniqueShaderModule module = createShaderModule(device, morph_blend_comp);
+    VkComputePipelineCreateInfo pipelineInfo{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    pipelineInfo.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+    pipelineInfo.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    pipelineInfo.stage.module = module.get();
+    pipelineInfo.stage.pName = "main";
+    pipelineInfo.layout = pipelineLayout;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    vk::check(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline),
+              "vkCreateComputePipelines");
+    b->pipeline_ = vk::UniquePipeline(device, pipeline);
+    return b;
+}
+
+Status MorphBlender::setWeights(std::span<const double> weights) {
+    if (weights.size() != static_cast<size_t>(targets_))
+        return Error{std::to_string(weights.size()) + " weights for " + std::to_string(targets_) + " morph targets"};
+    std::vector<float> values;
+    for (size_t k = 0; k < weights.size(); ++k) {
+        if (!std::isfinite(weights[k])) return Error{"morph weight " + std::to_string(k) + " is not finite"};
+        values.push_back(static_cast<float>(weights[k]));
+    }
+    weights_.upload(0, std::as_bytes(std::span(values)));
+    return {};
+}
+
+void MorphBlender::record(VkCommandBuffer cmd) const {
+    GpuModel::recordUploadBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 1, &set_.set, 0, nullptr);
+    const PushConstants push{model_.controlPointCount(), targets_};
+    vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+    vkCmdDispatch(cmd, (static_cast<uint32_t>(push.count) + kGroupSize - 1) / kGroupSize, 1, 1);
+    // The blended control points, before any evaluator reads them (and before the next blend's
+    // writes, after earlier reads: execution dependency through the same stages).
+    VkMemoryBarrier after{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    after.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+    after.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TESSELLATION_CONTROL_SHADER_BIT |
+                             VK_PIPELINE_STAGE_TESSELLATION_EVALUATION_SHADER_BIT,
+                         0, 1, &after, 0, nullptr, 0, nullptr);
+}
+
+}  // namespace mf

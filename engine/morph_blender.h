@@ -1,0 +1,39 @@
+#pragma once
+// Morph targets on the GPU (the mechanism expression playback uses): K delta nets over all of a
+// GpuModel's control points, blended with per-frame weights into the control points the
+// evaluators read (shaders/morph_blend.comp; the formula of core/model/morph.h). Blending runs
+// before evaluation in the same command buffer; edits of the base (GpuModel::updateControlPoints)
+// take effect at the next blend.
+
+#include "core/model/morph.h"
+#include "engine/gpu_model.h"
+
+namespace mf {
+
+class MorphBlender {
+public:
+    // Each delta net holds model.controlPointCount() (dx, dy, dz, dw), in the model's order.
+    static Result<std::unique_ptr<MorphBlender>> create(Context& context, GpuModel& model,
+                                                        std::span<const DeltaNet> deltas);
+
+    // One weight per target; the caller makes sure no submitted blend still reads them.
+    Status setWeights(std::span<const double> weights);
+    // Records the blend, with barriers: uploads before it, and its output visible to the
+    // evaluators' shader reads after it.
+    void record(VkCommandBuffer cmd) const;
+    int targetCount() const { return targets_; }
+
+private:
+    MorphBlender(Context& context, GpuModel& model) : context_(context), model_(model) {}
+
+    Context& context_;
+    GpuModel& model_;
+    int targets_ = 0;
+    Buffer deltas_, weights_;
+    vk::UniqueDescriptorSetLayout setLayout_;
+    OwnedDescriptorSet set_;
+    vk::UniquePipelineLayout pipelineLayout_;
+    vk::UniquePipeline pipeline_;
+};
+
+}  // namespace mf

@@ -1,0 +1,19 @@
+#version 450
+// Morph blending (core/model/morph.h's formula): control point i becomes
+//   P' = P + sum_k w_k dP_k,  W' = max(W + sum_k w_k dW_k, 1e-6),
+// written homogeneous (W' P', W') into the buffer every evaluator reads.
+layout(local_size_x = 64) in;
+layout(std430, set = 0, binding = 0) readonly buffer Base { vec4 base[]; };      // (x, y, z, w)
+layout(std430, set = 0, binding = 1) readonly buffer Deltas { vec4 deltas[]; };  // target k at k * count
+layout(std430, set = 0, binding = 2) readonly buffer Weights { float weights[]; };
+layout(std430, set = 0, binding = 3) writeonly buffer Controls { vec4 controls[]; };
+layout(push_constant) uniform Counts { int count; int targets; } counts;
+
+void main() {
+    int i = int(gl_GlobalInvocationID.x);
+    if (i >= counts.count) return;
+    vec4 blended = base[i];
+    for (int k = 0; k < counts.targets; ++k) blended += weights[k] * deltas[k * counts.count + i];
+    float w = max(blended.w, 1e-6);
+    controls[i] = vec4(blended.xyz * w, w);
+}
