@@ -16,9 +16,8 @@ layout(location = 1) patch out vec2 tessLevels;  // inner levels, for the wirefr
 // Screen position (pixels) of the surface point at (u, v) of the patch; w <= 0 marks a point
 // behind the eye.
 vec3 toScreen(GpuSurface s, GpuPatch p, vec2 uv) {
-    vec3 position, normal;
-    evaluateInSpan(s, mfFindSpanFrom(s.rows - 1, p.spanU, uv.x, s.knotUOffset),
-                   mfFindSpanFrom(s.cols - 1, p.spanV, uv.y, s.knotVOffset), uv.x, uv.y, position, normal);
+    vec3 position = evaluatePointInSpan(s, mfFindSpanFrom(s.rows - 1, p.spanU, uv.x, s.knotUOffset),
+                                        mfFindSpanFrom(s.cols - 1, p.spanV, uv.y, s.knotVOffset), uv.x, uv.y);
     vec4 clip = frame.viewProjection * vec4(position, 1.0);
     return vec3((clip.xy / clip.w * 0.5 + 0.5) * frame.viewport.xy, clip.w);
 }
@@ -35,24 +34,21 @@ void main() {
         float u0 = knotValues[s.knotUOffset + p.spanU], u1 = knotValues[s.knotUOffset + p.spanU + 1];
         float v0 = knotValues[s.knotVOffset + p.spanV], v1 = knotValues[s.knotVOffset + p.spanV + 1];
         float um = 0.5 * (u0 + u1), vm = 0.5 * (v0 + v1);
-        // Quad domain edges: outer[0] is u = 0, [1] v = 0, [2] u = 1, [3] v = 1 (gl_TessCoord);
-        // each as (corner, midpoint, corner), evaluated in one loop (one copy of the evaluator in
-        // the compiled shader).
-        vec2 edges[4][3] = vec2[4][3](vec2[3](vec2(u0, v0), vec2(u0, vm), vec2(u0, v1)),
-                                      vec2[3](vec2(u0, v0), vec2(um, v0), vec2(u1, v0)),
-                                      vec2[3](vec2(u1, v0), vec2(u1, vm), vec2(u1, v1)),
-                                      vec2[3](vec2(u0, v1), vec2(um, v1), vec2(u1, v1)));
+        // The four corners and four edge midpoints, evaluated in one loop (one copy of the
+        // evaluator in the compiled shader): 0 (u0,v0) 1 (u0,v1) 2 (u1,v0) 3 (u1,v1), midpoints of
+        // the edges u = u0, v = v0, u = u1, v = v1.
+        vec2 uv[8] = vec2[8](vec2(u0, v0), vec2(u0, v1), vec2(u1, v0), vec2(u1, v1), vec2(u0, vm), vec2(um, v0),
+                             vec2(u1, vm), vec2(um, v1));
+        vec3 screen[8];
+        for (int k = 0; k < 8; ++k) screen[k] = toScreen(s, p, uv[k]);
+        // Quad domain edges: outer[0] is u = 0, [1] v = 0, [2] u = 1, [3] v = 1 (gl_TessCoord),
+        // each as (corner, midpoint, corner).
+        const ivec3 edges[4] = ivec3[4](ivec3(0, 4, 1), ivec3(0, 5, 2), ivec3(2, 6, 3), ivec3(1, 7, 3));
         float maxLevel = frame.viewport.w;
         for (int e = 0; e < 4; ++e) {
-            float pixels = 0.0;
-            bool behind = false;
-            vec3 previous = vec3(0.0);
-            for (int k = 0; k < 3; ++k) {
-                vec3 point = toScreen(s, p, edges[e][k]);
-                behind = behind || point.z <= 0.0;
-                if (k > 0) pixels += length(point.xy - previous.xy);
-                previous = point;
-            }
+            vec3 a = screen[edges[e].x], m = screen[edges[e].y], b = screen[edges[e].z];
+            bool behind = a.z <= 0.0 || m.z <= 0.0 || b.z <= 0.0;
+            float pixels = length(m.xy - a.xy) + length(b.xy - m.xy);
             outer[e] = behind ? maxLevel : clamp(ceil(pixels / frame.viewport.z), 1.0, maxLevel);
         }
     }

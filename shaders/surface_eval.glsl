@@ -55,6 +55,28 @@ void evaluateHomogeneous(GpuSurface s, int spanU, int spanV, float u, float v, o
         evaluateHomogeneousOfDegree(s, s.degreeU, s.degreeV, spanU, spanV, u, v, point, du, dv);
 }
 
+// The point at (u, v) inside the knot span (spanU, spanV), without derivatives (a third of the work),
+// for degrees p, q.
+vec3 evaluatePointOfDegree(GpuSurface s, int p, int q, int spanU, int spanV, float u, float v) {
+    float nu[MF_MAX_DERIV + 1][MF_MAX_ORDER];
+    float nv[MF_MAX_DERIV + 1][MF_MAX_ORDER];
+    mfBasisDerivs(spanU, u, p, 0, s.knotUOffset, nu);
+    mfBasisDerivs(spanV, v, q, 0, s.knotVOffset, nv);
+    vec4 point = vec4(0.0);
+    for (int k = 0; k <= p; ++k) {
+        int rowStart = s.controlOffset + (spanU - p + k) * s.cols + spanV - q;
+        vec4 row = vec4(0.0);
+        for (int l = 0; l <= q; ++l) row += nv[0][l] * controlPoints[rowStart + l];
+        point += nu[0][k] * row;
+    }
+    return point.xyz / point.w;
+}
+
+vec3 evaluatePointInSpan(GpuSurface s, int spanU, int spanV, float u, float v) {
+    if (s.degreeU == 3 && s.degreeV == 3) return evaluatePointOfDegree(s, 3, 3, spanU, spanV, u, v);
+    return evaluatePointOfDegree(s, s.degreeU, s.degreeV, spanU, spanV, u, v);
+}
+
 // w dS/du x w dS/dv at a point of known position (the common factor 1/w^2 does not change the
 // direction).
 vec3 unnormalisedNormal(vec4 point, vec4 du, vec4 dv, vec3 position, out vec3 tu, out vec3 tv) {
