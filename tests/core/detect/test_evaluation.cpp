@@ -3,8 +3,10 @@
 #include <catch2/catch.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 using namespace mf::detect;
 namespace fs = std::filesystem;
@@ -12,7 +14,9 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path writeSet(const std::string& csv) {
-    const fs::path dir = fs::temp_directory_path() / "mimicface_detect_eval_tests";
+    const fs::path dir =
+        fs::temp_directory_path() / ("mimicface_detect_eval_tests_" +
+                                     std::to_string(::getpid()));  // one per test process: ctest runs them in parallel
     fs::create_directories(dir);
     cv::imwrite((dir / "a.png").string(), cv::Mat(50, 50, CV_8UC3, cv::Scalar(1, 2, 3)));
     cv::imwrite((dir / "b.png").string(), cv::Mat(50, 50, CV_8UC3, cv::Scalar(1, 2, 3)));

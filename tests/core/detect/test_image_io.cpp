@@ -3,8 +3,10 @@
 #include <catch2/catch.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 using namespace mf::detect;
 namespace fs = std::filesystem;
@@ -12,7 +14,9 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / "mimicface_detect_tests";
+    const fs::path dir =
+        fs::temp_directory_path() /
+        ("mimicface_detect_tests_" + std::to_string(::getpid()));  // one per test process: ctest runs them in parallel
     fs::create_directories(dir);
     return dir / name;
 }
