@@ -5,6 +5,7 @@ add_library(mimicface_core STATIC
   io/point_list.cpp
   io/model_text.cpp
   io/obj_mesh.cpp
+  io/obj_writer.cpp
   io/landmarks.cpp
   io/zcm.cpp
   io/zsm.cpp

@@ -14,6 +14,7 @@ add_executable(mimicface
   cmd_bench_gpu.cpp
   cmd_build_generic.cpp
   cmd_render.cpp
+  cmd_export.cpp
 )
 target_link_libraries(mimicface PRIVATE mimicface_core mimicface_engine mimicface_cli)
 target_compile_definitions(mimicface PRIVATE MIMICFACE_GENERIC_FACE_ZSM="${PROJECT_SOURCE_DIR}/assets/generic_face.zsm")

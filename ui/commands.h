@@ -14,6 +14,7 @@ int runCheck(CommandArgs args);
 int runBench(CommandArgs args);
 int benchGpu(CommandArgs args);  // mimicface bench gpu
 int runRender(CommandArgs args);
+int runExport(CommandArgs args);
 int runDetect(CommandArgs args);
 int runDetectEval(CommandArgs args);
 int runBuildGeneric(CommandArgs args);

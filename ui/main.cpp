@@ -21,6 +21,7 @@ constexpr Command kCommands[] = {
     {"check", "Validate a ZCM curve model or ZSM surface model file", mf::cli::runCheck},
     {"bench", "Run a benchmark and print its figures (cpu-eval, fit)", mf::cli::runBench},
     {"render", "Render a surface model headless to a PNG (Vulkan tessellation)", mf::cli::runRender},
+    {"export", "Write a surface model as a triangulated OBJ mesh", mf::cli::runExport},
     {"detect", "Detect faces in a colour photo (skin colour + eye pair, chapter 4)", mf::cli::runDetect},
     {"detect-eval", "Evaluate face detection on an annotated photo set, optionally against Haar", mf::cli::runDetectEval},
 };

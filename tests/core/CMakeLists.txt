@@ -18,6 +18,7 @@ add_executable(core_tests
   io/test_zsm.cpp
   io/test_malformed_corpus.cpp
   io/test_obj_mesh.cpp
+  io/test_obj_writer.cpp
   io/test_landmarks.cpp
   model/test_feature_ids.cpp
   model/test_face_model.cpp

@@ -83,3 +83,8 @@ mimicface_cli_test(NAME build-generic.build EXIT 0 MATCH "34 curves through .* 2
                            --landmarks ${face}/third_party/ict-face/landmarks.json
                            --curves ${face}/generic_face_curves.txt --surfaces ${face}/generic_face_surfaces.txt
                            --out ${CMAKE_CURRENT_BINARY_DIR}/generic)
+mimicface_cli_test(NAME export.generic-face EXIT 0 MATCH "wrote .*face.obj: 21 surfaces, 9 x 9 points each"
+                   COMMAND export ${PROJECT_SOURCE_DIR}/assets/generic_face.zsm --obj ${CMAKE_CURRENT_BINARY_DIR}/face.obj --tess 9)
+mimicface_cli_test(NAME export.no-obj EXIT 2 MATCH "--obj OUT.obj is required" COMMAND export x.zsm)
+mimicface_cli_test(NAME export.bad-tess EXIT 2 MATCH "--tess: 1 is outside" COMMAND export x.zsm --obj y.obj --tess 1)
+mimicface_cli_test(NAME export.missing-model EXIT 1 MATCH "/no/model.zsm: no such file" COMMAND export /no/model.zsm --obj y.obj)
