@@ -46,40 +46,47 @@ std::optional<std::string_view> Fields::word(const std::string& what) {
     return w;
 }
 
-std::optional<int> Fields::integer(const std::string& what, int min, int max) {
+std::optional<long long> Fields::wholeNumber(const std::string& what, std::string_view& text, bool& outOfRange) {
     const auto w = word(what);
     if (!w) return std::nullopt;
+    text = *w;
     long long value = 0;
     auto [end, ec] = std::from_chars(w->data(), w->data() + w->size(), value);
     if (end != w->data() + w->size() || (ec != std::errc() && ec != std::errc::result_out_of_range)) {
         errors_.add(line_, what + " '" + std::string(*w) + "' is not an integer");
         return std::nullopt;
     }
-    if (ec != std::errc() || value < min || value > max) {
-        errors_.add(line_, what + " " + std::string(*w) + " is outside " + std::to_string(min) + ".." + std::to_string(max));
+    outOfRange = ec != std::errc();
+    return value;
+}
+
+std::optional<int> Fields::integer(const std::string& what, int min, int max) {
+    std::string_view text;
+    bool outOfRange = false;
+    const auto value = wholeNumber(what, text, outOfRange);
+    if (!value) return std::nullopt;
+    if (outOfRange || *value < min || *value > max) {
+        errors_.add(line_,
+                    what + " " + std::string(text) + " is outside " + std::to_string(min) + ".." + std::to_string(max));
         return std::nullopt;
     }
-    return static_cast<int>(value);
+    return static_cast<int>(*value);
 }
 
 std::optional<int> Fields::count(const std::string& what, int max) {
-    const auto w = word(what);
-    if (!w) return std::nullopt;
-    long long value = 0;
-    auto [end, ec] = std::from_chars(w->data(), w->data() + w->size(), value);
-    if (end != w->data() + w->size() || (ec != std::errc() && ec != std::errc::result_out_of_range)) {
-        errors_.add(line_, what + " '" + std::string(*w) + "' is not an integer");
+    std::string_view text;
+    bool outOfRange = false;
+    const auto value = wholeNumber(what, text, outOfRange);
+    if (!value) return std::nullopt;
+    if (outOfRange || *value > max) {
+        errors_.add(line_, what + " " + std::string(text) + " is over the reader's limit of " + std::to_string(max));
         return std::nullopt;
     }
-    if (ec != std::errc() || value > max) {
-        errors_.add(line_, what + " " + std::string(*w) + " is over the reader's limit of " + std::to_string(max));
+    if (*value < 1) {
+        errors_.add(line_, what + " is " + std::string(text) + ": it must be at least 1");
         return std::nullopt;
     }
-    if (value < 1) {
-        errors_.add(line_, what + " is " + std::string(*w) + ": it must be at least 1");
-        return std::nullopt;
-    }
-    return static_cast<int>(value);
+    return static_cast<int>(*value);
 }
 
 std::optional<double> Fields::number(const std::string& what) {
@@ -100,7 +107,9 @@ std::optional<double> Fields::number(const std::string& what) {
     return value;
 }
 
-bool Fields::more() const { return rest_.find_first_not_of(kBlanks) != std::string_view::npos; }
+bool Fields::more() const {
+    return rest_.find_first_not_of(kBlanks) != std::string_view::npos;
+}
 
 std::string Fields::rest() {
     const size_t start = rest_.find_first_not_of(kBlanks);

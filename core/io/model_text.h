@@ -23,14 +23,16 @@ namespace mf::modeltext {
 // The reader's limits, far above any face model, so that a hostile count is refused before
 // anything is allocated: the generic face has 34 curves of ~20 control points and 21 nets of ~5 x 9.
 inline constexpr std::uintmax_t kMaxModelFileBytes = 16u << 20;  // 16 MiB
-inline constexpr int kMaxFeatures = 1000;                // `h NUM` (ZCM), `f NUM` (ZSM)
-inline constexpr int kMaxCurveControlPoints = 65536;     // `- ID NUM` (ZCM)
-inline constexpr int kMaxNetSide = 1024;                 // `r ID NUM`, `c ID NUM` (ZSM)
+inline constexpr int kMaxFeatures = 1000;                        // `h NUM` (ZCM), `f NUM` (ZSM)
+inline constexpr int kMaxCurveControlPoints = 65536;             // `- ID NUM` (ZCM)
+inline constexpr int kMaxNetSide = 1024;                         // `r ID NUM`, `c ID NUM` (ZSM)
 inline constexpr int kMaxKnots = kMaxCurveControlPoints + kMaxOrder;
 inline constexpr size_t kMaxReportedErrors = 100;
 
 // Orders (degree + 1) the core evaluates: 2 .. kMaxOrder. The document uses 4 (cubic).
-inline constexpr bool orderIsSupported(long long order) { return order >= 2 && order <= kMaxOrder; }
+inline constexpr bool orderIsSupported(long long order) {
+    return order >= 2 && order <= kMaxOrder;
+}
 std::string supportedOrders();  // "orders 2 to 8 (degree 1 to 7) are supported"
 
 // Errors as "FILE:LINE: message", in the order found; past kMaxReportedErrors only counted.
@@ -87,11 +89,13 @@ public:
     std::optional<int> count(const std::string& what, int max);  // 1 .. max, max being a reader limit
     std::optional<double> number(const std::string& what);       // finite
     bool more() const;                                           // another field follows
-    std::string rest();  // the remaining text, trimmed (a description)
-    bool finish();       // reports unexpected extra fields
+    std::string rest();                                          // the remaining text, trimmed (a description)
+    bool finish();                                               // reports unexpected extra fields
 
 private:
     std::optional<std::string_view> word(const std::string& what);
+    // The next field as an integer; `outOfRange` is set (and value meaningless) past long long.
+    std::optional<long long> wholeNumber(const std::string& what, std::string_view& text, bool& outOfRange);
 
     std::string_view rest_;
     int line_;

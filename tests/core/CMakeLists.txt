@@ -23,6 +23,7 @@ add_executable(core_tests
   model/test_feature_ids.cpp
   model/test_face_model.cpp
   model/test_segmentation.cpp
+  model/generic_face_inputs.cpp
   model/test_generic_face.cpp
   model/test_surface_topology.cpp
   model/test_coons_patch.cpp

@@ -26,4 +26,7 @@ Parity compareWithReference(const std::vector<Surface<double>>& surfaces, const 
 // The parameter i of count spread uniformly over [start, end], exact at the end.
 double gridParameter(double start, double end, int i, int count);
 
+// The compute evaluator's samples: every surface on a grid x grid of parameters, in its order.
+std::vector<SurfaceSample> gridSamples(const std::vector<Surface<double>>& surfaces, int grid);
+
 }  // namespace mf::test

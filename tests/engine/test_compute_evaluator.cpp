@@ -9,19 +9,11 @@ using namespace mf;
 
 namespace {
 
-// The compute evaluator's samples: every surface on a grid x grid of parameters.
+// The compute evaluator's output for a grid x grid per surface against the CPU reference.
 test::Parity compare(const std::vector<Surface<double>>& surfaces, const ComputeEvaluator& gpu, int grid) {
-    std::vector<test::SurfaceSample> samples;
-    for (int k = 0; k < static_cast<int>(surfaces.size()); ++k) {
-        const auto& s = surfaces[static_cast<size_t>(k)];
-        for (int i = 0; i < grid; ++i)
-            for (int j = 0; j < grid; ++j)
-                samples.push_back({k, test::gridParameter(s.uStart(), s.uEnd(), i, grid),
-                                   test::gridParameter(s.vStart(), s.vEnd(), j, grid)});
-    }
     const auto vertices = gpu.readVertices();
     for (const auto& v : vertices) CHECK(v.position.w == 1.0f);
-    return test::compareWithReference(surfaces, samples, vertices);
+    return test::compareWithReference(surfaces, test::gridSamples(surfaces, grid), vertices);
 }
 
 }  // namespace

@@ -25,18 +25,6 @@ std::vector<Surface<double>> blendOnCpu(std::vector<Surface<double>> surfaces, s
     return surfaces;
 }
 
-std::vector<test::SurfaceSample> gridSamples(const std::vector<Surface<double>>& surfaces, int grid) {
-    std::vector<test::SurfaceSample> samples;
-    for (int k = 0; k < static_cast<int>(surfaces.size()); ++k) {
-        const auto& s = surfaces[static_cast<size_t>(k)];
-        for (int i = 0; i < grid; ++i)
-            for (int j = 0; j < grid; ++j)
-                samples.push_back({k, test::gridParameter(s.uStart(), s.uEnd(), i, grid),
-                                   test::gridParameter(s.vStart(), s.vEnd(), j, grid)});
-    }
-    return samples;
-}
-
 }  // namespace
 
 TEST_CASE("GPU morph blending equals the CPU blend, frame after frame", "[engine][morph-blender]") {
@@ -60,7 +48,7 @@ TEST_CASE("GPU morph blending equals the CPU blend, frame after frame", "[engine
         });
         const auto expected = blendOnCpu(surfaces, deltas, weights);
         const test::Parity parity =
-            test::compareWithReference(expected, gridSamples(expected, 17), (*compute)->readVertices());
+            test::compareWithReference(expected, test::gridSamples(expected, 17), (*compute)->readVertices());
         INFO("weights " << weights[0] << " " << weights[1] << " " << weights[2] << ": position "
                         << parity.maxPositionError << ", normal " << parity.maxNormalDegrees);
         CHECK(parity.maxPositionError <= 2e-6);

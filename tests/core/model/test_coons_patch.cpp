@@ -2,6 +2,8 @@
 
 #include "core/nurbs/interpolate.h"
 
+#include "tests/support/fit_helpers.h"
+
 #include <catch2/catch.hpp>
 
 #include <glm/geometric.hpp>
@@ -9,12 +11,6 @@
 using namespace mf;
 
 namespace {
-
-Curve<double> through(std::vector<glm::dvec3> points) {
-    auto fit = interpolateCurve(points);
-    REQUIRE(fit.ok());
-    return fit->curve;
-}
 
 double maxDistance(const Curve<double>& a, double a0, double a1, const Curve<double>& b, double b0, double b1) {
     double worst = 0;
@@ -28,7 +24,7 @@ double maxDistance(const Curve<double>& a, double a0, double a1, const Curve<dou
 }  // namespace
 
 TEST_CASE("curve pieces: cut by knot insertion, forwards and backwards, shape kept", "[model][coons]") {
-    const Curve<double> c = through({{0, 0, 0}, {1, 1, 0}, {2, 0, 1}, {3, 1, 1}, {4, 0, 0}});
+    const Curve<double> c = test::curveThrough({{0, 0, 0}, {1, 1, 0}, {2, 0, 1}, {3, 1, 1}, {4, 0, 0}});
     auto forward = curvePiece(c, 0.2, 0.7);
     REQUIRE(forward.ok());
     CHECK(forward->domainStart() == 0.2);
@@ -45,8 +41,8 @@ TEST_CASE("curve pieces: cut by knot insertion, forwards and backwards, shape ke
 }
 
 TEST_CASE("joined curves: C0 chain over [0, 1], shares by length, gaps refused", "[model][coons]") {
-    const Curve<double> a = through({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}});   // length 2
-    const Curve<double> b = through({{2, 0, 0}, {2, 1, 0}, {2, 2, 0}, {2, 3, 0}});  // length 3
+    const Curve<double> a = test::curveThrough({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}});   // length 2
+    const Curve<double> b = test::curveThrough({{2, 0, 0}, {2, 1, 0}, {2, 2, 0}, {2, 3, 0}});  // length 3
     const std::vector<Curve<double>> pieces = {a, b};
     auto joined = joinCurves(pieces, 1e-12);
     REQUIRE(joined.ok());
@@ -56,16 +52,16 @@ TEST_CASE("joined curves: C0 chain over [0, 1], shares by length, gaps refused",
     CHECK(joined->curve.domainEnd() == 1.0);
     CHECK(maxDistance(joined->curve, 0, joined->breaks[1], a, 0, 1) < 1e-14);
     CHECK(maxDistance(joined->curve, joined->breaks[1], 1, b, 0, 1) < 1e-14);
-    const std::vector<Curve<double>> apart = {a, through({{2, 0, 1e-6}, {2, 1, 0}, {2, 2, 0}})};
+    const std::vector<Curve<double>> apart = {a, test::curveThrough({{2, 0, 1e-6}, {2, 1, 0}, {2, 2, 0}})};
     CHECK(!joinCurves(apart, 1e-9).ok());
 }
 
 TEST_CASE("Coons patch: boundary is exactly the sides; a planar frame gives a planar patch", "[model][coons]") {
     // A bumpy square frame in the plane z = 0: every interior point must stay in the plane.
-    const Curve<double> bottom = through({{0, 0, 0}, {0.5, -0.1, 0}, {1, 0, 0}});
-    const Curve<double> top = through({{0, 1, 0}, {0.3, 1.1, 0}, {0.7, 0.9, 0}, {1, 1, 0}});
-    const Curve<double> left = through({{0, 0, 0}, {-0.1, 0.5, 0}, {0, 1, 0}});
-    const Curve<double> right = through({{1, 0, 0}, {1.2, 0.3, 0}, {1, 1, 0}});
+    const Curve<double> bottom = test::curveThrough({{0, 0, 0}, {0.5, -0.1, 0}, {1, 0, 0}});
+    const Curve<double> top = test::curveThrough({{0, 1, 0}, {0.3, 1.1, 0}, {0.7, 0.9, 0}, {1, 1, 0}});
+    const Curve<double> left = test::curveThrough({{0, 0, 0}, {-0.1, 0.5, 0}, {0, 1, 0}});
+    const Curve<double> right = test::curveThrough({{1, 0, 0}, {1.2, 0.3, 0}, {1, 1, 0}});
     auto patch = coonsPatch(bottom, right, top, left, 1e-12);
     REQUIRE(patch.ok());
     double boundary = 0, offPlane = 0;
@@ -82,13 +78,13 @@ TEST_CASE("Coons patch: boundary is exactly the sides; a planar frame gives a pl
     // The normal points along +z: u runs along +x, v along +y.
     CHECK(surfaceNormal(*patch, 0.5, 0.5).z == Approx(1.0));
 
-    const Curve<double> shifted = through({{1, 0, 1e-6}, {1.2, 0.3, 0}, {1, 1, 0}});
+    const Curve<double> shifted = test::curveThrough({{1, 0, 1e-6}, {1.2, 0.3, 0}, {1, 1, 0}});
     CHECK(!coonsPatch(bottom, shifted, top, left, 1e-9).ok());
 }
 
 TEST_CASE("Coons patch reproduces a bilinear patch; collapsed sides allowed", "[model][coons]") {
     const glm::dvec3 p00{0, 0, 0}, p10{2, 0, 1}, p01{0, 1, 0}, p11{2, 1, -1};
-    auto line = [](glm::dvec3 a, glm::dvec3 b) { return through({a, (a + b) * 0.5, b}); };
+    auto line = [](glm::dvec3 a, glm::dvec3 b) { return test::curveThrough({a, (a + b) * 0.5, b}); };
     auto patch = coonsPatch(line(p00, p10), line(p10, p11), line(p01, p11), line(p00, p01), 1e-12);
     REQUIRE(patch.ok());
     const double u = 0.3, v = 0.8;
@@ -96,18 +92,18 @@ TEST_CASE("Coons patch reproduces a bilinear patch; collapsed sides allowed", "[
     CHECK(glm::distance(surfacePoint(*patch, u, v), bilinear) < 1e-14);
 
     // A lens: two curves between the same end points, collapsed left and right sides.
-    const Curve<double> lower = through({{0, 0, 0}, {1, -0.5, 0}, {2, 0, 0}});
-    const Curve<double> upper = through({{0, 0, 0}, {1, 0.5, 0.2}, {2, 0, 0}});
+    const Curve<double> lower = test::curveThrough({{0, 0, 0}, {1, -0.5, 0}, {2, 0, 0}});
+    const Curve<double> upper = test::curveThrough({{0, 0, 0}, {1, 0.5, 0.2}, {2, 0, 0}});
     auto lens = coonsPatch(lower, pointCurve({2, 0, 0}), upper, pointCurve({0, 0, 0}), 1e-12);
     REQUIRE(lens.ok());
     CHECK(glm::distance(surfacePoint(*lens, 0.0, 0.4), glm::dvec3(0, 0, 0)) < 1e-15);
 }
 
 TEST_CASE("surface split along v: halves share the split line, shape kept", "[model][coons]") {
-    const Curve<double> bottom = through({{0, 0, 0}, {0.5, -0.1, 0.2}, {1, 0, 0}});
-    const Curve<double> top = through({{0, 1, 0}, {0.5, 1.1, 0.3}, {1, 1, 0}});
-    const Curve<double> left = through({{0, 0, 0}, {-0.1, 0.5, 0.1}, {0, 1, 0}});
-    const Curve<double> right = through({{1, 0, 0}, {1.1, 0.5, 0}, {1, 1, 0}});
+    const Curve<double> bottom = test::curveThrough({{0, 0, 0}, {0.5, -0.1, 0.2}, {1, 0, 0}});
+    const Curve<double> top = test::curveThrough({{0, 1, 0}, {0.5, 1.1, 0.3}, {1, 1, 0}});
+    const Curve<double> left = test::curveThrough({{0, 0, 0}, {-0.1, 0.5, 0.1}, {0, 1, 0}});
+    const Curve<double> right = test::curveThrough({{1, 0, 0}, {1.1, 0.5, 0}, {1, 1, 0}});
     auto patch = coonsPatch(bottom, right, top, left, 1e-12);
     REQUIRE(patch.ok());
     auto halves = splitSurfaceV(*patch, 0.5);

@@ -3,6 +3,7 @@
 #include "core/io/obj_mesh.h"
 #include "core/io/zcm.h"
 #include "core/model/generic_face.h"
+#include "tests/core/model/generic_face_inputs.h"
 
 #include <catch2/catch.hpp>
 
@@ -14,25 +15,8 @@ using namespace mf;
 
 namespace {
 
-const std::string kAssets = MIMICFACE_ASSETS_DIR;
-
-struct Inputs {
-    ObjMesh scan;
-    std::vector<CurveDataPoints> segmentation;
-};
-
-const Inputs& inputs() {
-    static const Inputs in = [] {
-        auto scan = readObj(kAssets + "/third_party/ict-face/neutral_face.obj");
-        REQUIRE(scan.ok());
-        auto landmarks = readLandmarks(kAssets + "/third_party/ict-face/landmarks.json");
-        REQUIRE(landmarks.ok());
-        auto seg = readCurveSegmentation(kAssets + "/generic_face_curves.txt", *landmarks, static_cast<int>(scan->vertices.size()));
-        if (!seg) FAIL(seg.error().message);
-        return Inputs{std::move(*scan), std::move(*seg)};
-    }();
-    return in;
-}
+const std::string& kAssets = test::kAssetsDir;
+const test::GenericFaceInputs& inputs() { return test::genericFaceInputs(); }
 
 }  // namespace
 

@@ -3,6 +3,7 @@
 #include "core/io/obj_mesh.h"
 #include "core/io/zsm.h"
 #include "core/model/generic_surfaces.h"
+#include "tests/core/model/generic_face_inputs.h"
 
 #include <catch2/catch.hpp>
 
@@ -14,7 +15,7 @@ using namespace mf;
 
 namespace {
 
-const std::string kAssets = MIMICFACE_ASSETS_DIR;
+const std::string& kAssets = test::kAssetsDir;
 
 struct Built {
     GenericCurves curves;
@@ -25,19 +26,14 @@ struct Built {
 
 const Built& built() {
     static const Built b = [] {
-        auto scan = readObj(kAssets + "/third_party/ict-face/neutral_face.obj");
-        REQUIRE(scan.ok());
-        auto landmarks = readLandmarks(kAssets + "/third_party/ict-face/landmarks.json");
-        REQUIRE(landmarks.ok());
-        auto seg = readCurveSegmentation(kAssets + "/generic_face_curves.txt", *landmarks, static_cast<int>(scan->vertices.size()));
-        if (!seg) FAIL(seg.error().message);
-        auto curves = buildGenericCurves(*scan, *seg);
+        const test::GenericFaceInputs& in = test::genericFaceInputs();
+        auto curves = buildGenericCurves(in.scan, in.segmentation);
         if (!curves) FAIL(curves.error().message);
-        auto topology = readFaceTopology(kAssets + "/generic_face_surfaces.txt", *landmarks, *seg);
+        auto topology = readFaceTopology(kAssets + "/generic_face_surfaces.txt", in.landmarks, in.segmentation);
         if (!topology) FAIL(topology.error().message);
         auto surfaces = buildGenericSurfaces(*curves, *topology);
         if (!surfaces) FAIL(surfaces.error().message);
-        auto fits = fitGenericSurfaces(*surfaces, *scan);
+        auto fits = fitGenericSurfaces(*surfaces, in.scan);
         if (!fits) FAIL(fits.error().message);
         return Built{std::move(*curves), std::move(*topology), std::move(*surfaces), std::move(*fits)};
     }();
@@ -115,8 +111,7 @@ TEST_CASE("generic face: G0 gap <= 1e-9 cm on every shared edge; every surface h
 }
 
 TEST_CASE("generic face: surface normals point out of the skin, as the scan's do", "[model][generic-face][assets]") {
-    auto scan = readObj(kAssets + "/third_party/ict-face/neutral_face.obj");
-    REQUIRE(scan.ok());
+    const ObjMesh* scan = &test::genericFaceInputs().scan;
     std::vector<glm::dvec3> normals(scan->vertices.size(), glm::dvec3(0));
     for (const auto& t : scan->triangles) {
         const glm::dvec3 n = glm::cross(scan->vertices[static_cast<size_t>(t[1])] - scan->vertices[static_cast<size_t>(t[0])],

@@ -3,6 +3,8 @@
 #include "core/model/coons_patch.h"
 #include "core/nurbs/interpolate.h"
 
+#include "tests/support/fit_helpers.h"
+
 #include <catch2/catch.hpp>
 
 #include <glm/geometric.hpp>
@@ -13,12 +15,6 @@ using namespace mf;
 
 namespace {
 
-Curve<double> through(std::vector<glm::dvec3> points) {
-    auto fit = interpolateCurve(points);
-    REQUIRE(fit.ok());
-    return fit->curve;
-}
-
 // A bump over the unit square that vanishes on its boundary.
 double bump(double x, double y) { return 0.3 * std::sin(M_PI * x) * std::sin(M_PI * y); }
 
@@ -28,7 +24,7 @@ Surface<double> flatSquare() {
         const double s = k / 4.0;
         b.push_back({s, 0, 0}), t.push_back({s, 1, 0}), l.push_back({0, s, 0}), r.push_back({1, s, 0});
     }
-    auto patch = coonsPatch(through(b), through(r), through(t), through(l), 1e-12);
+    auto patch = coonsPatch(test::curveThrough(b), test::curveThrough(r), test::curveThrough(t), test::curveThrough(l), 1e-12);
     REQUIRE(patch.ok());
     return *patch;
 }
