@@ -29,6 +29,9 @@ add_library(mimicface_core STATIC
   model/coons_patch.cpp
   model/generic_surfaces.cpp
   model/surface_fit.cpp
+  model/scan_region.cpp
+  model/scan_cavities.cpp
+  model/knot_harmonisation.cpp
   model/scan_mapping.cpp
   model/fidelity.cpp
   model/expression_fit.cpp

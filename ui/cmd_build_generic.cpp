@@ -79,12 +79,12 @@ int runBuildGeneric(CommandArgs args) {
     std::filesystem::create_directories(outDir, ec);
     if (ec) return fail(outDir + ": cannot create the folder: " + ec.message());
     const std::string zcmPath = (std::filesystem::path(outDir) / "generic_face.zcm").string();
-    if (Status s = writeZcm(zcmPath, curves->model); !s) return fail(s.message());
+    if (Status s = writeZcm(zcmPath, surfaces->curves); !s) return fail(s.message());
     double worst = 0;
     size_t points = 0;
     for (const GenericCurve& c : curves->curves) worst = std::max(worst, c.maxResidual), points += c.dataPoints.size();
-    std::printf("wrote %s: %zu curves through %zu data points, max residual %.3g cm\n", zcmPath.c_str(),
-                curves->model.features.size(), points, worst);
+    std::printf("wrote %s: %zu curves through %zu data points, max residual %.3g cm (refined to the surfaces' knots)\n",
+                zcmPath.c_str(), curves->model.features.size(), points, worst);
 
     const std::string zsmPath = (std::filesystem::path(outDir) / "generic_face.zsm").string();
     if (Status s = writeZsm(zsmPath, surfaces->model); !s) return fail(s.message());
@@ -98,7 +98,7 @@ int runBuildGeneric(CommandArgs args) {
     double sum2 = 0;
     size_t used = 0;
     for (const SurfaceRegionFit& f : *fits) sum2 += f.rmsAfter * f.rmsAfter * static_cast<double>(f.pointsUsed), used += f.pointsUsed;
-    std::printf("fitted the surfaces' interiors to %zu scan vertices: RMS %.3f cm (per surface, before -> after:", used,
+    std::printf("fitted the surfaces' interiors to %zu scan vertices: RMS %.3f cm (per patch, before -> after:", used,
                 used ? std::sqrt(sum2 / static_cast<double>(used)) : 0.0);
     for (size_t i = 0; i < fits->size(); ++i)
         std::printf(" %zu: %.3f -> %.3f%s", i, (*fits)[i].rmsBefore, (*fits)[i].rmsAfter, (*fits)[i].fitted ? "" : " (not fitted: too few points)");

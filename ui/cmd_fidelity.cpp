@@ -6,6 +6,8 @@
 #include "core/io/zsm.h"
 #include "core/model/fidelity.h"
 #include "ui/cli/args.h"
+#include "core/io/atomic_file.h"
+#include "core/model/scan_cavities.h"
 #include "ui/cli/json.h"
 #include "ui/commands.h"
 
@@ -49,6 +51,7 @@ void writeJson(const SurfaceModel& model, const ScanFidelity& scan, const Bounda
     json.key("excluded").beginObject();
     json.key("beyond_boundary").value(scan.excludedBeyondBoundary).key("normal_disagrees").value(scan.excludedNormal);
     json.key("too_far").value(scan.excludedFar).key("no_normal").value(scan.excludedNoNormal);
+    json.key("cavity").value(scan.excludedCavity);
     json.endObject();
     json.key("surfaces").beginArray();
     for (size_t i = 0; i < scan.surfaces.size(); ++i) {
@@ -88,9 +91,9 @@ void writeText(const SurfaceModel& model, const ScanFidelity& scan, const Bounda
             scan.rms, scan.max, scan.maxVertex, scan.maxSurface, surfaceName(model, scan.maxSurface).c_str(), scan.p95);
     std::printf(
         "  left out: %d beyond every surface's boundary, %d whose normal disagrees, %d farther than %g cm, %d without "
-        "a normal\n",
+        "a normal, %d in cavities\n",
         scan.excludedBeyondBoundary, scan.excludedNormal, scan.excludedFar, scanOptions.mapping.maxDistance,
-        scan.excludedNoNormal);
+        scan.excludedNoNormal, scan.excludedCavity);
     std::printf("  per surface:  id  vertices   RMS cm   max cm  name\n");
     for (size_t i = 0; i < scan.surfaces.size(); ++i) {
         const SurfaceScanFidelity& s = scan.surfaces[i];
@@ -117,7 +120,7 @@ void writeText(const SurfaceModel& model, const ScanFidelity& scan, const Bounda
 
 int runFidelity(CommandArgs args) {
     std::string modelPath, scanPath = defaultScan(), maxDistance = "2", touching = "0.01", samples = "64",
-                           threads = "0";
+                           threads = "0", distancesPath, cavityDepth = "2";
     bool json = false;
     ArgParser parser(
         "fidelity",
@@ -126,8 +129,9 @@ int runFidelity(CommandArgs args) {
         "not the nearest sample): RMS and max, overall and per surface. The modelled region: vertices\n"
         "whose closest point on some surface lies inside its domain (on its boundary only within\n"
         "0.01 cm), within --max-distance, where the vertex normal is within 60 degrees of the surface\n"
-        "normal; the others are counted by reason. Boundaries: each surface's four boundary curves are\n"
-        "sampled (--samples per side); a sample within --touching of another surface's boundary\n"
+        "normal, and not in a cavity (nostrils, the lips' slit: --cavity-depth); the others are counted\n"
+        "by reason. Boundaries: each surface's four boundary curves are sampled (--samples per side); a\n"
+        "sample within --touching of another surface's boundary\n"
         "(closest point) lies on a shared boundary. G0: the largest gap there; G1: the largest and\n"
         "median angle between the two surfaces' unit normals, the neighbour's normal reversed where its\n"
         "boundary loop shows it is oriented oppositely (0..180 degrees).\n"
@@ -140,10 +144,16 @@ int runFidelity(CommandArgs args) {
     parser.option("touching", "CM", "boundary samples this close count as shared (default 0.01)", &touching);
     parser.option("samples", "N", "boundary samples per surface side, 1..4096 (default 64)", &samples);
     parser.option("threads", "N", "threads for the scan mapping, 0 = all cores (default 0)", &threads);
+    parser.option("cavity-depth", "CM",
+                  "leave out vertices in cavities (nostrils, the lips' slit): the ray along the normal meets the\n"
+                  "scan within CM; 0 keeps them (default 2)",
+                  &cavityDepth);
+    parser.option("distances", "CSV", "also write each used vertex's distance: vertex,surface,distance_cm", &distancesPath);
     parser.flag("json", "print the figures as JSON", &json);
     if (auto exit = parser.parse(args)) return *exit;
     ScanFidelityOptions scanOptions;
     BoundaryContinuityOptions edgeOptions;
+    double depth = 2;
     try {
         scanOptions.mapping.maxDistance = parseDouble(maxDistance, "--max-distance");
         if (!(scanOptions.mapping.maxDistance > 0)) throw UsageError("--max-distance: expected a positive distance");
@@ -151,6 +161,8 @@ int runFidelity(CommandArgs args) {
         if (!(edgeOptions.touchingDistance > 0)) throw UsageError("--touching: expected a positive distance");
         edgeOptions.samplesPerSide = static_cast<int>(parseInteger(samples, "--samples", 1, 4096));
         scanOptions.threads = static_cast<int>(parseInteger(threads, "--threads", 0, 256));
+        depth = parseDouble(cavityDepth, "--cavity-depth");
+        if (!(depth >= 0)) throw UsageError("--cavity-depth: expected a distance >= 0");
     } catch (const UsageError& e) {
         std::fprintf(stderr, "mimicface fidelity: %s\n\n%s", e.what(), parser.usage().c_str());
         return kExitUsage;
@@ -162,9 +174,20 @@ int runFidelity(CommandArgs args) {
     if (!model) return fail(model.error().message);
     auto scan = readObj(scanPath);
     if (!scan) return fail(scan.error().message);
-    const ScanFidelity scanFidelity = measureScanFidelity(*model, scan->vertices, vertexNormals(*scan), scanOptions);
+    const std::vector<glm::dvec3> normals = vertexNormals(*scan);
+    const std::vector<char> cavities = cavityVertices(*scan, normals, depth);
+    const ScanFidelity scanFidelity = measureScanFidelity(*model, scan->vertices, normals, scanOptions, cavities);
     const BoundaryContinuity edges = measureBoundaryContinuity(*model, edgeOptions);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!distancesPath.empty()) {
+        std::string csv = "vertex,surface,distance_cm\n";
+        char line[96];
+        for (const auto& d : scanFidelity.distances) {
+            std::snprintf(line, sizeof line, "%d,%d,%.9g\n", d.vertex, d.surface, d.distance);
+            csv += line;
+        }
+        if (Status s = writeFileAtomically(distancesPath, csv); !s) return fail(s.message());
+    }
     if (json)
         writeJson(*model, scanFidelity, edges, seconds);
     else

@@ -10,6 +10,7 @@ add_library(mimicface_detect STATIC
   face_check.cpp
   eye_scan.cpp
   face_box.cpp
+  ranking.cpp
   detector.cpp
   image_io.cpp
   matching.cpp

@@ -116,6 +116,15 @@ struct ScanConfig {
     // Faces whose boxes share more than this fraction of the smaller box: the better one is kept
     // (a nostril or mouth-corner "pair" inside a face, a brow pair above the eyes).
     double maxContainment = 0.5;
+    // Faces under a face (ranking.h): a face whose eyes both lie between featureDepth and
+    // maxFeatureDepth eye distances under another face's eye line, inside its box's width, with an
+    // eye distance at most featureScale times the other's, is a part of that face or of its body
+    // (nostrils, mouth corners, teeth, chin, necklace, collar) and is dropped. 3.5: a second head
+    // cannot sit closer, since eyes-to-chin (1.75, FaceBoxConfig::below) plus eyes-to-crown (about
+    // 1.8 eye distances, 11-12 cm against 6.3 cm between the pupils) is about 3.5 eye distances.
+    double featureDepth = 0.4;
+    double maxFeatureDepth = 3.5;
+    double featureScale = 1.2;
 };
 
 // The face box around the eye pair, eq. 4.12's distances d1..d4 as multiples of the eye distance.

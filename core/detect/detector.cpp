@@ -3,7 +3,7 @@
 #include "core/detect/colour.h"
 #include "core/detect/eye_scan.h"
 #include "core/detect/eyes.h"
-#include "core/detect/matching.h"
+#include "core/detect/ranking.h"
 #include "core/detect/regions.h"
 #include "core/detect/skin.h"
 
@@ -22,25 +22,6 @@ Status checkColourImage(const cv::Mat& image) {
         return Error{"the image is greyscale: the skin-colour method (chapter 4) needs a colour photo"};
     return {};
 }
-
-namespace {
-
-// Keeps the better-scoring of faces whose boxes overlap by more than maxIoU, or that share more
-// than maxContainment of the smaller box (a face inside a face: nostrils, mouth corners, brows).
-std::vector<Face> dropDuplicates(std::vector<Face> faces, double maxIoU, double maxContainment) {
-    std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) { return a.score > b.score; });
-    std::vector<Face> kept;
-    auto clashes = [&](const Face& k, const Face& f) {
-        const cv::Rect2d a = k.boundingBox(), b = f.boundingBox();
-        const double shared = (a & b).area();
-        return iou(a, b) > maxIoU || shared > maxContainment * std::min(a.area(), b.area());
-    };
-    for (const Face& f : faces)
-        if (std::none_of(kept.begin(), kept.end(), [&](const Face& k) { return clashes(k, f); })) kept.push_back(f);
-    return kept;
-}
-
-}  // namespace
 
 Result<std::vector<Face>> detectFaces(const cv::Mat& bgr, const DetectorConfig& config, DetectDebug* debug) {
     if (Status colour = checkColourImage(bgr); !colour) return colour.error();
@@ -79,8 +60,7 @@ Result<std::vector<Face>> detectFaces(const cv::Mat& bgr, const DetectorConfig& 
             faces.push_back(f);
         }
         if (debug) debug->eyes |= scanDebug.blocks;
-        if (!config.scan.alsoDocumentSearch)
-            return dropDuplicates(std::move(faces), config.duplicateIoU, config.scan.maxContainment);
+        if (!config.scan.alsoDocumentSearch) return rankFaces(std::move(faces), config);
     }
     const cv::Rect imageRect(0, 0, bgr.cols, bgr.rows);
     for (const Candidate& c : candidates) {
@@ -103,8 +83,7 @@ Result<std::vector<Face>> detectFaces(const cv::Mat& bgr, const DetectorConfig& 
         for (const EyePair& eyes : pairs)
             faces.push_back(faceFromEyes(eyes.left + offset, eyes.right + offset, config.box, eyes.similarity));
     }
-    const double containment = config.scan.enabled ? config.scan.maxContainment : 1.0;  // 1: IoU only, as before
-    return dropDuplicates(std::move(faces), config.duplicateIoU, containment);
+    return rankFaces(std::move(faces), config);
 }
 
 cv::Mat drawFaces(const cv::Mat& bgr, const std::vector<Face>& faces) {

@@ -1,5 +1,7 @@
 #include "core/model/expression_fit.h"
 
+#include "core/model/scan_cavities.h"
+
 #include "core/util/format.h"
 
 #include <glm/common.hpp>
@@ -157,7 +159,12 @@ void ExpressionFitter::pointTerms(int s, double u, double v, double sign, Row& r
 }
 
 Status ExpressionFitter::addDataRows(std::span<const SurfaceSeam> seams, const ObjMesh& neutralScan) {
-    const std::vector<glm::dvec3> normals = vertexNormals(neutralScan);
+    // Cavities (nostrils, the lips' slit) are spanned by the face, as in the neutral fit: their
+    // vertices get no normal, which keeps them off every surface.
+    std::vector<glm::dvec3> normals = vertexNormals(neutralScan);
+    const std::vector<char> cavities = cavityVertices(neutralScan, normals);
+    for (size_t k = 0; k < normals.size(); ++k)
+        if (cavities[k]) normals[k] = glm::dvec3(0);
     feet_ = mapScanToSurfaces(neutral_, neutralScan.vertices, normals, options_.mapping);
     for (const PartingLine& parting : options_.partingLines) {
         OpenLine line{parting.a, parting.b, {}, {}};

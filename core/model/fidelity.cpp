@@ -62,7 +62,8 @@ Subset notMapped(const Subset& from, const std::vector<ScanFoot>& feet) {
 }  // namespace
 
 ScanFidelity measureScanFidelity(const SurfaceModel& model, std::span<const glm::dvec3> vertices,
-                                 std::span<const glm::dvec3> normals, const ScanFidelityOptions& options) {
+                                 std::span<const glm::dvec3> normals, const ScanFidelityOptions& options,
+                                 std::span<const char> cavities) {
     const int threads =
         options.threads > 0 ? options.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     ScanFidelity out;
@@ -76,6 +77,10 @@ ScanFidelity measureScanFidelity(const SurfaceModel& model, std::span<const glm:
             ++out.excludedNoNormal;
             continue;
         }
+        if (k < cavities.size() && cavities[k]) {
+            ++out.excludedCavity;
+            continue;
+        }
         all.index.push_back(static_cast<int>(k)), all.vertices.push_back(vertices[k]), all.normals.push_back(n);
     }
     const std::vector<ScanFoot> feet = mapInParallel(model, all.vertices, all.normals, options.mapping, threads);
@@ -86,6 +91,7 @@ ScanFidelity measureScanFidelity(const SurfaceModel& model, std::span<const glm:
     for (const ScanFoot& f : feet) {
         const double d2 = f.distance * f.distance;
         distances.push_back(f.distance);
+        out.distances.push_back({all.index[static_cast<size_t>(f.vertex)], f.surface, f.distance});
         sum2 += d2;
         SurfaceScanFidelity& s = out.surfaces[static_cast<size_t>(f.surface)];
         ++s.vertices, surfaceSum2[static_cast<size_t>(f.surface)] += d2, s.max = std::max(s.max, f.distance);

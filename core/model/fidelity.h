@@ -49,18 +49,26 @@ struct ScanFidelity {
     int verticesUsed = 0;
     // Why the others are left out (disjoint, in this order of precedence):
     int excludedNoNormal = 0;        // in no triangle: no normal to compare
+    int excludedCavity = 0;          // in a cavity (core/model/scan_cavities.h), when given
     int excludedNormal = 0;          // would qualify but for the normal test
     int excludedFar = 0;             // inside a domain, normals agreeing, but farther than the cap
     int excludedBeyondBoundary = 0;  // closest point on a boundary of every surface: outside the region
     double rms = 0, max = 0;         // cm, over the used vertices
     double p95 = 0;                  // cm: 95 % of the used vertices are no farther
     int maxVertex = -1, maxSurface = -1;
+    struct VertexDistance {
+        int vertex = 0, surface = 0;
+        double distance = 0;  // cm
+    };
+    std::vector<VertexDistance> distances;  // of the used vertices, by vertex
     std::vector<SurfaceScanFidelity> surfaces;  // one per model feature
 };
 
 // normals[i] belongs to vertices[i] (e.g. vertexNormals(scan)); shorter: the rest have none.
+// cavities[i] != 0: vertex i is in a cavity and left out (shorter or empty: none is).
 ScanFidelity measureScanFidelity(const SurfaceModel& model, std::span<const glm::dvec3> vertices,
-                                 std::span<const glm::dvec3> normals, const ScanFidelityOptions& options = {});
+                                 std::span<const glm::dvec3> normals, const ScanFidelityOptions& options = {},
+                                 std::span<const char> cavities = {});
 
 struct BoundaryContinuityOptions {
     int samplesPerSide = 64;         // query samples per boundary iso-curve, at interior parameters

@@ -30,19 +30,23 @@ std::vector<std::pair<int, int>> genericDisplacementCoverage(const SurfaceModel&
 
 namespace {
 
-// The built surfaces' seams hold for the model if its nets, knots and boundaries are theirs.
-Status sameBoundaries(const SurfaceModel& model, const SurfaceModel& built) {
-    if (model.features.size() != built.features.size())
+// The built surfaces' seams hold for the model if its nets, knots and boundaries are theirs (the
+// line between the halves of a split patch is fitted with the patch: it is not compared).
+Status sameBoundaries(const SurfaceModel& model, const GenericSurfaces& built) {
+    if (model.features.size() != built.model.features.size())
         return Error{"the model has " + std::to_string(model.features.size()) + " surfaces, the topology builds " +
-                     std::to_string(built.features.size())};
+                     std::to_string(built.model.features.size())};
     for (size_t k = 0; k < model.features.size(); ++k) {
-        const Surface<double>&a = model.features[k].surface, &b = built.features[k].surface;
+        const Surface<double>&a = model.features[k].surface, &b = built.model.features[k].surface;
+        const PatchPart part = built.parts[k].part;
         bool same = a.rows == b.rows && a.cols == b.cols && a.degreeU == b.degreeU && a.degreeV == b.degreeV &&
                     a.knotsU == b.knotsU && a.knotsV == b.knotsV;
         for (int i = 0; same && i < a.rows; ++i)
-            for (int j = 0; same && j < a.cols; ++j)
-                if (i == 0 || j == 0 || i == a.rows - 1 || j == a.cols - 1)
+            for (int j = 0; same && j < a.cols; ++j) {
+                const bool splitLine = (part == PatchPart::Lower && j == a.cols - 1) || (part == PatchPart::Upper && j == 0);
+                if ((i == 0 || j == 0 || i == a.rows - 1 || j == a.cols - 1) && !splitLine)
                     same = glm::distance(cartesian(a.at(i, j)), cartesian(b.at(i, j))) <= kGenericJoinTolerance;
+            }
         if (!same)
             return Error{"surface " + std::to_string(k) +
                          " is not the one the curves and topology build (its net, knots "
@@ -55,7 +59,7 @@ Status sameBoundaries(const SurfaceModel& model, const SurfaceModel& built) {
 
 Result<GenericExpressions> fitGenericExpressions(const SurfaceModel& model, const GenericSurfaces& built,
                                                  const ObjMesh& neutralScan, const ScanDisplacements& shapes) {
-    if (Status s = sameBoundaries(model, built.model); !s) return s.error();
+    if (Status s = sameBoundaries(model, built); !s) return s.error();
     if (shapes.vertexCount != static_cast<int>(neutralScan.vertices.size()))
         return Error{"the shapes are for a scan of " + std::to_string(shapes.vertexCount) +
                      " vertices, the neutral scan has " + std::to_string(neutralScan.vertices.size())};

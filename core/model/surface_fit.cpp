@@ -1,179 +1,189 @@
 #include "core/model/surface_fit.h"
 
 #include "core/nurbs/closest_point.h"
+#include "core/util/envelope_cholesky.h"
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
 namespace mf {
 namespace {
 
-struct Foot {
-    double u, v, distance;
+// One least-squares row over control points: indices >= 0 are unknowns, < 0 fixed points (-(k + 1)).
+struct Row {
+    std::vector<int> column;
+    std::vector<double> coefficient;
 };
 
-// Closest point by Gauss-Newton from the best grid sample; parameters clamped to the domain.
-Foot closestPoint(const Surface<double>& s, const glm::dvec3& q, const std::vector<glm::dvec3>& grid, int n) {
-    size_t best = 0;
-    for (size_t k = 1; k < grid.size(); ++k)
-        if (glm::distance(grid[k], q) < glm::distance(grid[best], q)) best = k;
-    const double u = s.uStart() + (s.uEnd() - s.uStart()) * static_cast<double>(best / static_cast<size_t>(n + 1)) / n;
-    const double v = s.vStart() + (s.vEnd() - s.vStart()) * static_cast<double>(best % static_cast<size_t>(n + 1)) / n;
-    const SurfaceFoot f = refineClosestPoint(s, q, u, v);
-    return {f.u, f.v, f.distance};
-}
-
-// Dense Cholesky solve of the SPD system A x = b for three right-hand sides (x, y, z).
-bool choleskySolve(std::vector<double>& a, std::vector<glm::dvec3>& b, size_t n) {
-    for (size_t j = 0; j < n; ++j) {
-        double d = a[j * n + j];
-        for (size_t k = 0; k < j; ++k) d -= a[j * n + k] * a[j * n + k];
-        if (!(d > 0)) return false;
-        d = std::sqrt(d);
-        a[j * n + j] = d;
-        for (size_t i = j + 1; i < n; ++i) {
-            double sum = a[i * n + j];
-            for (size_t k = 0; k < j; ++k) sum -= a[i * n + k] * a[j * n + k];
-            a[i * n + j] = sum / d;
-        }
+double rms(const Surface<double>& s, std::vector<FitSample>& samples, bool correct) {
+    double sum = 0;
+    for (FitSample& p : samples) {
+        const SurfaceFoot f = refineClosestPoint(s, p.point, p.u, p.v);
+        if (correct) p.u = f.u, p.v = f.v;
+        sum += f.distance * f.distance;
     }
-    for (size_t i = 0; i < n; ++i) {
-        glm::dvec3 sum = b[i];
-        for (size_t k = 0; k < i; ++k) sum -= a[i * n + k] * b[k];
-        b[i] = sum / a[i * n + i];
-    }
-    for (size_t i = n; i-- > 0;) {
-        glm::dvec3 sum = b[i];
-        for (size_t k = i + 1; k < n; ++k) sum -= a[k * n + i] * b[k];
-        b[i] = sum / a[i * n + i];
-    }
-    return true;
+    return samples.empty() ? 0 : std::sqrt(sum / static_cast<double>(samples.size()));
 }
 
 }  // namespace
 
-Result<SurfaceFitResult> fitSurfaceInterior(const Surface<double>& surface, std::span<const glm::dvec3> points,
-                                            std::span<const glm::dvec3> normals, const SurfaceFitOptions& options) {
-    if (points.size() != normals.size()) return Error{"every point needs a normal"};
+Result<SurfaceFitResult> fitSurfaceInterior(const Surface<double>& surface, std::span<const FitSample> given,
+                                            const SurfaceFitOptions& options) {
     if (Status st = validateSurface(surface); !st) return st.error();
     for (const auto& p : surface.controlPoints)
         if (p.w != 1.0) return Error{"only polynomial surfaces (weights 1) are fitted"};
-    SurfaceFitResult out{surface, 0, 0, 0};
-    std::vector<size_t> chosen;
-    if (surface.rows < 3 || surface.cols < 3) return out;  // no interior control points
-    for (int iteration = 0; iteration < std::max(1, options.iterations); ++iteration) {
-    const Surface<double> s = out.surface;  // this pass's parameters come from the last pass's surface
-    const int n = options.searchGrid;
-    std::vector<glm::dvec3> grid;
-    for (int i = 0; i <= n; ++i)
-        for (int j = 0; j <= n; ++j)
-            grid.push_back(surfacePoint(s, s.uStart() + (s.uEnd() - s.uStart()) * i / n, s.vStart() + (s.vEnd() - s.vStart()) * j / n));
-    // Points of the region, with their parameters.
-    struct Sample {
-        double u, v;
-        glm::dvec3 q;
-    };
-    std::vector<Sample> samples;
-    const double uTol = 1e-6 * (s.uEnd() - s.uStart()), vTol = 1e-6 * (s.vEnd() - s.vStart());
-    double before = 0;
-    // The region's points are chosen on the given surface; later passes re-project the same points.
-    if (iteration == 0) {
-        for (size_t k = 0; k < points.size(); ++k) {
-            const Foot f = closestPoint(s, points[k], grid, n);
-            if (f.distance > options.maxDistance) continue;
-            if (f.u <= s.uStart() + uTol || f.u >= s.uEnd() - uTol || f.v <= s.vStart() + vTol || f.v >= s.vEnd() - vTol) continue;
-            const glm::dvec3 normal = surfaceNormal(s, f.u, f.v);
-            if (glm::length(normals[k]) == 0 || glm::dot(normal, glm::normalize(normals[k])) < options.minNormalCosine) continue;
-            chosen.push_back(k);
-            samples.push_back({f.u, f.v, points[k]});
-            before += f.distance * f.distance;
-        }
-    } else {
-        for (size_t k : chosen) {
-            const Foot f = closestPoint(s, points[k], grid, n);
-            samples.push_back({f.u, f.v, points[k]});
-        }
-    }
-    out.pointsUsed = samples.size();
-    if (samples.empty()) return out;
-    if (iteration == 0) out.rmsBefore = out.rmsAfter = std::sqrt(before / static_cast<double>(samples.size()));
-    // Fewer points than unknowns: the smoothness term alone would shape the surface; leave it.
-    if (static_cast<double>(samples.size()) < options.minPointsPerUnknown * (s.rows - 2) * (s.cols - 2)) return out;
+    std::vector<FitSample> samples(given.begin(), given.end());
+    for (const FitSample& p : samples)
+        if (!(p.u >= surface.uStart() && p.u <= surface.uEnd() && p.v >= surface.vStart() && p.v <= surface.vEnd()))
+            return Error{"a point's parameters lie outside the surface's domain"};
+    SurfaceFitResult out{surface, samples.size(), false, 0, 0};
+    out.rmsBefore = out.rmsAfter = rms(surface, samples, false);
+    if (surface.rows < 3 || surface.cols < 3 || samples.size() < options.minPoints) return out;
     out.fitted = true;
 
-    // Unknowns: interior control points (1..rows-2) x (1..cols-2).
+    const Surface<double>& s = surface;
     const int ni = s.rows - 2, nj = s.cols - 2;
-    const size_t unknowns = static_cast<size_t>(ni) * static_cast<size_t>(nj);
-    auto unknown = [&](int i, int j) -> long {
-        return i >= 1 && i <= ni && j >= 1 && j <= nj ? static_cast<long>(i - 1) * nj + (j - 1) : -1;
+    const int unknowns = ni * nj;
+    auto column = [&](int i, int j) {
+        return i >= 1 && i <= ni && j >= 1 && j <= nj ? (i - 1) * nj + (j - 1) : -(i * s.cols + j) - 1;
     };
-    std::vector<double> ata(unknowns * unknowns, 0.0);
-    std::vector<glm::dvec3> atb(unknowns, glm::dvec3(0));
-    // One least-squares row: sum_c coef_c * P_c = target, with weight w.
-    std::vector<std::pair<long, double>> row;
-    auto addRow = [&](glm::dvec3 target, double w) {
-        for (const auto& [c, coef] : row)
-            if (c < 0) target -= coef * glm::dvec3(s.controlPoints[static_cast<size_t>(-c - 1)]);
-        for (const auto& [a, ca] : row) {
-            if (a < 0) continue;
-            atb[static_cast<size_t>(a)] += w * ca * target;
-            for (const auto& [b, cb] : row)
-                if (b >= 0) ata[static_cast<size_t>(a) * unknowns + static_cast<size_t>(b)] += w * ca * cb;
-        }
-    };
-    // A column index for row entries: >= 0 unknown, < 0 fixed control point (-(index + 1)).
-    auto entry = [&](int i, int j) {
-        const long u = unknown(i, j);
-        return u >= 0 ? u : -(static_cast<long>(i) * s.cols + j) - 1;
-    };
-    for (const Sample& smp : samples) {
-        BasisDerivs<double> bu, bv;
-        const int spanU = findSpan<double>(s.knotsU, s.degreeU, smp.u), spanV = findSpan<double>(s.knotsV, s.degreeV, smp.v);
-        basisDerivatives<double>(s.knotsU, spanU, smp.u, s.degreeU, 0, bu);
-        basisDerivatives<double>(s.knotsV, spanV, smp.v, s.degreeV, 0, bv);
-        row.clear();
-        for (int a = 0; a <= s.degreeU; ++a)
-            for (int b = 0; b <= s.degreeV; ++b)
-                row.emplace_back(entry(spanU - s.degreeU + a, spanV - s.degreeV + b), bu[0][a] * bv[0][b]);
-        addRow(smp.q, 1.0);
-    }
-    // Bending energy of the net: second differences along rows and columns that touch an unknown.
-    size_t terms = 0;
-    for (int pass = 0; pass < 2; ++pass) {
-        const double w = pass == 0 ? 0.0 : options.smoothness * static_cast<double>(samples.size()) / static_cast<double>(std::max<size_t>(terms, 1));
-        for (int i = 0; i < s.rows; ++i)
-            for (int j = 0; j < s.cols; ++j)
-                for (int dir = 0; dir < 2; ++dir) {
-                    const int di = dir == 0 ? 1 : 0, dj = 1 - di;
-                    if (i - di < 0 || j - dj < 0 || i + di >= s.rows || j + dj >= s.cols) continue;
-                    if (unknown(i - di, j - dj) < 0 && unknown(i, j) < 0 && unknown(i + di, j + dj) < 0) continue;
-                    if (pass == 0) {
-                        ++terms;
-                        continue;
+    // Thin-plate energy, integrated over every knot span with 3 x 3 Gauss points (exact for a
+    // polynomial surface's second derivatives), in centimetres: the domain's u and v are scaled
+    // by the patch's mean side lengths, so the energy does not depend on the parameterisation's
+    // scale, and a narrow span (a knot inserted for a neighbour) cannot hide a sharp bend.
+    std::vector<Row> bending;
+    std::vector<double> bendingWeight;
+    {
+        auto sideLength = [&](bool alongU, double other) {
+            double length = 0;
+            glm::dvec3 prev = alongU ? surfacePoint(s, s.uStart(), other) : surfacePoint(s, other, s.vStart());
+            for (int k = 1; k <= 64; ++k) {
+                const double t = k / 64.0;
+                const glm::dvec3 p = alongU ? surfacePoint(s, s.uStart() + (s.uEnd() - s.uStart()) * t, other)
+                                            : surfacePoint(s, other, s.vStart() + (s.vEnd() - s.vStart()) * t);
+                length += glm::distance(prev, p), prev = p;
+            }
+            return length;
+        };
+        // Mean of the two sides and the middle isoline (a side may be collapsed to a point).
+        auto meanLength = [&](bool alongU) {
+            const double a = alongU ? s.vStart() : s.uStart(), b = alongU ? s.vEnd() : s.uEnd();
+            return std::max(1e-6, (sideLength(alongU, a) + sideLength(alongU, 0.5 * (a + b)) + sideLength(alongU, b)) / 3);
+        };
+        const double lu = meanLength(true) / (s.uEnd() - s.uStart()), lv = meanLength(false) / (s.vEnd() - s.vStart());
+        const double area = lu * (s.uEnd() - s.uStart()) * lv * (s.vEnd() - s.vStart());
+        const double density = static_cast<double>(samples.size()) / area;  // points per cm^2
+        static constexpr double kGauss[3] = {-0.7745966692414834, 0.0, 0.7745966692414834}, kGaussWeight[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
+        for (size_t iu = 0; iu + 1 < s.knotsU.size(); ++iu)
+            for (size_t iv = 0; iv + 1 < s.knotsV.size(); ++iv) {
+                const double u0 = s.knotsU[iu], u1 = s.knotsU[iu + 1], v0 = s.knotsV[iv], v1 = s.knotsV[iv + 1];
+                if (!(u1 > u0 && v1 > v0)) continue;
+                for (int a = 0; a < 3; ++a)
+                    for (int b = 0; b < 3; ++b) {
+                        const double u = 0.5 * (u0 + u1) + 0.5 * (u1 - u0) * kGauss[a], v = 0.5 * (v0 + v1) + 0.5 * (v1 - v0) * kGauss[b];
+                        const double w = options.smoothness * density * kGaussWeight[a] * kGaussWeight[b] * 0.25 * (u1 - u0) * (v1 - v0) * lu * lv;
+                        BasisDerivs<double> bu, bv;
+                        const int spanU = static_cast<int>(iu), spanV = static_cast<int>(iv);
+                        basisDerivatives<double>(s.knotsU, spanU, u, s.degreeU, 2, bu);
+                        basisDerivatives<double>(s.knotsV, spanV, v, s.degreeV, 2, bv);
+                        // S_xx, S_xy (twice), S_yy with x = lu u, y = lv v.
+                        const struct {
+                            int du, dv;
+                            double scale;
+                        } terms[3] = {{2, 0, 1 / (lu * lu)}, {1, 1, 1 / (lu * lv)}, {0, 2, 1 / (lv * lv)}};
+                        for (int t = 0; t < 3; ++t) {
+                            Row r;
+                            for (int i = 0; i <= s.degreeU; ++i)
+                                for (int j = 0; j <= s.degreeV; ++j) {
+                                    r.column.push_back(column(spanU - s.degreeU + i, spanV - s.degreeV + j));
+                                    r.coefficient.push_back(terms[t].scale * bu[terms[t].du][i] * bv[terms[t].dv][j]);
+                                }
+                            if (std::all_of(r.column.begin(), r.column.end(), [](int c) { return c < 0; })) continue;
+                            bending.push_back(std::move(r));
+                            bendingWeight.push_back(t == 1 ? 2 * w : w);
+                        }
                     }
-                    // Keep the Coons net's own second differences as the target (only changes are penalised).
-                    const glm::dvec3 target = glm::dvec3(s.at(i - di, j - dj)) - 2.0 * glm::dvec3(s.at(i, j)) + glm::dvec3(s.at(i + di, j + dj));
-                    row = {{entry(i - di, j - dj), 1.0}, {entry(i, j), -2.0}, {entry(i + di, j + dj), 1.0}};
-                    addRow(target, w);
+            }
+    }
+    // C1 across interior knots of full multiplicity (a cubic is only C0 there): the net's two legs
+    // at that control point must be parallel, in the ratio of the knot spans beside it,
+    //   (dr + dl) P_k - dr P_k-1 - dl P_k+1 = 0   (The NURBS Book eq. 2.10 at a C0 joint),
+    // so that knots inserted for a neighbour's corner or a split do not let the fit crease the patch.
+    std::vector<Row> joints;
+    for (int dir = 0; dir < 2; ++dir) {
+        const std::vector<double>& knots = dir == 0 ? s.knotsU : s.knotsV;
+        const int p = dir == 0 ? s.degreeU : s.degreeV, count = dir == 0 ? s.rows : s.cols, other = dir == 0 ? s.cols : s.rows;
+        for (int k = 1; k + 1 < count; ++k) {
+            // Control point k is a C0 joint if knots k+1 .. k+p are equal (clamped ends excluded).
+            const double x = knots[static_cast<size_t>(k + 1)];
+            if (knots[static_cast<size_t>(k + p)] != x) continue;
+            const double dl = x - knots[static_cast<size_t>(k)], dr = knots[static_cast<size_t>(k + p + 1)] - x;
+            if (!(dl > 0 && dr > 0)) continue;
+            for (int o = 0; o < other; ++o) {
+                auto at = [&](int i) { return dir == 0 ? column(i, o) : column(o, i); };
+                Row r{{at(k - 1), at(k), at(k + 1)}, {-dr / (dl + dr), 1.0, -dl / (dl + dr)}};
+                if (r.column[0] < 0 && r.column[1] < 0 && r.column[2] < 0) continue;
+                joints.push_back(std::move(r));
+            }
+        }
+    }
+
+    for (int iteration = 0; iteration < std::max(1, options.iterations); ++iteration) {
+        std::vector<Row> rows;
+        std::vector<glm::dvec3> targets;
+        for (const FitSample& p : samples) {
+            BasisDerivs<double> bu, bv;
+            const int spanU = findSpan<double>(s.knotsU, s.degreeU, p.u), spanV = findSpan<double>(s.knotsV, s.degreeV, p.v);
+            basisDerivatives<double>(s.knotsU, spanU, p.u, s.degreeU, 0, bu);
+            basisDerivatives<double>(s.knotsV, spanV, p.v, s.degreeV, 0, bv);
+            Row r;
+            for (int a = 0; a <= s.degreeU; ++a)
+                for (int b = 0; b <= s.degreeV; ++b) {
+                    r.column.push_back(column(spanU - s.degreeU + a, spanV - s.degreeV + b));
+                    r.coefficient.push_back(bu[0][a] * bv[0][b]);
                 }
-    }
-    // Unknowns no sample and no bending term touches would make the system singular: tie them weakly to the blend.
-    for (size_t k = 0; k < unknowns; ++k) {
-        const int i = static_cast<int>(k / static_cast<size_t>(nj)) + 1, j = static_cast<int>(k % static_cast<size_t>(nj)) + 1;
-        row = {{static_cast<long>(k), 1.0}};
-        addRow(glm::dvec3(s.at(i, j)), 1e-9);
-    }
-    if (!choleskySolve(ata, atb, unknowns)) return Error{"the least-squares system is not positive definite"};
-    for (int i = 1; i <= ni; ++i)
-        for (int j = 1; j <= nj; ++j) out.surface.at(i, j) = Vec4<double>(atb[static_cast<size_t>(unknown(i, j))], 1.0);
-    double after = 0;
-    for (const Sample& smp : samples) {
-        const double d = glm::distance(surfacePoint(out.surface, smp.u, smp.v), smp.q);
-        after += d * d;
-    }
-    out.rmsAfter = std::sqrt(after / static_cast<double>(samples.size()));
+            rows.push_back(std::move(r));
+            targets.push_back(p.point);
+        }
+        SymmetricPattern pattern(unknowns);
+        std::vector<int> free;
+        for (const std::vector<Row>* set : {&rows, &bending, &joints})
+            for (const Row& r : *set) {
+                free.clear();
+                for (int c : r.column)
+                    if (c >= 0) free.push_back(c);
+                pattern.couple(free);
+            }
+        EnvelopeCholesky system(pattern);
+        std::vector<glm::dvec3> rhs(static_cast<size_t>(unknowns), glm::dvec3(0));
+        std::vector<double> coefficient;
+        auto add = [&](const Row& r, glm::dvec3 target, double weight) {
+            free.clear(), coefficient.clear();
+            for (size_t k = 0; k < r.column.size(); ++k) {
+                const int c = r.column[k];
+                if (c < 0)
+                    target -= r.coefficient[k] * glm::dvec3(s.controlPoints[static_cast<size_t>(-c - 1)]);
+                else
+                    free.push_back(c), coefficient.push_back(r.coefficient[k]);
+            }
+            system.addOuterProduct(free, coefficient, weight);
+            for (size_t k = 0; k < free.size(); ++k) rhs[static_cast<size_t>(free[k])] += weight * coefficient[k] * target;
+        };
+        for (size_t k = 0; k < rows.size(); ++k) add(rows[k], targets[k], 1.0);
+        for (size_t k = 0; k < bending.size(); ++k) add(bending[k], glm::dvec3(0), bendingWeight[k]);
+        for (const Row& r : joints) add(r, glm::dvec3(0), options.jointWeight * static_cast<double>(samples.size()));
+        for (int k = 0; k < unknowns; ++k) system.addDiagonal(k, 1e-9);  // unknowns nothing touches stay put
+        for (int i = 1; i <= ni; ++i)
+            for (int j = 1; j <= nj; ++j) rhs[static_cast<size_t>(column(i, j))] += 1e-9 * glm::dvec3(s.at(i, j));
+        if (Status st = system.factor(); !st) return Error{"the least-squares system: " + st.message()};
+        std::vector<glm::dvec3> work;
+        system.solve(rhs, work);
+        for (int i = 1; i <= ni; ++i)
+            for (int j = 1; j <= nj; ++j) out.surface.at(i, j) = Vec4<double>(rhs[static_cast<size_t>(column(i, j))], 1.0);
+        out.rmsAfter = rms(out.surface, samples, true);
     }
     return out;
 }

@@ -36,6 +36,8 @@ add_executable(core_tests
   model/test_morph.cpp
   model/test_shared_points.cpp
   model/test_surface_fit.cpp
+  model/test_scan_region.cpp
+  model/test_knot_harmonisation.cpp
   util/test_envelope_cholesky.cpp
   io/test_expression_file.cpp
   io/test_scan_displacements.cpp

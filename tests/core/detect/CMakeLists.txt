@@ -11,6 +11,7 @@ add_executable(detect_tests
   test_face_check.cpp
   test_eye_scan.cpp
   test_face_box.cpp
+  test_ranking.cpp
   test_detector.cpp
   test_image_io.cpp
   test_matching.cpp

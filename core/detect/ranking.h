@@ -1,0 +1,24 @@
+#pragma once
+// One box per face: the hypotheses of the document's search and of the eye-pair scan overlap (a
+// face's eyes, its brows, its nostrils or mouth corners, even its collar form "pairs" that pass
+// the face check at their own scale); this keeps one per face.
+
+#include "core/detect/config.h"
+#include "core/detect/face_box.h"
+
+#include <vector>
+
+namespace mf::detect {
+
+// Whether `lower` lies under `upper` closer than a second head could (ScanConfig::featureDepth,
+// maxFeatureDepth, featureScale): in upper's frame (eye distance 1, y towards the chin) both of
+// lower's eyes are between featureDepth and maxFeatureDepth below upper's eye line and within its
+// box's width, and lower's eye distance is at most featureScale times upper's.
+bool isUnderFace(const Face& lower, const Face& upper, const ScanConfig& scan, const FaceBoxConfig& box);
+
+// Drops faces under another face (scan on only), then keeps the better-scoring of faces whose boxes
+// overlap by more than duplicateIoU or share more than ScanConfig::maxContainment of the smaller box
+// (with the scan off, the document's search alone, only the IoU rule applies, as before).
+std::vector<Face> rankFaces(std::vector<Face> faces, const DetectorConfig& config);
+
+}  // namespace mf::detect

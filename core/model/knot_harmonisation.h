@@ -1,0 +1,55 @@
+#pragma once
+// Identical boundary representations across a network of patches (issue 3: "adjacent surfaces
+// share an identical boundary representation: zero gap by construction"; DESIGN.md, "crack-free
+// by construction").
+//
+// Two patches whose sides run along the same curve over a common parameter range have the same
+// boundary *curve* there, but their control points along it agree only if their knots there are
+// the same: each patch also carries the knots of its opposite side (one knot vector per
+// direction), and where a neighbour's corner meets a side in its middle (a T-junction) the side
+// needs a knot of full multiplicity there, so that its control row breaks where the neighbour's
+// row ends. harmoniseKnots inserts knots (The NURBS Book A5.4; the surfaces do not move) until
+// every pair of records on a curve carries the same knots over their common range, mapped through
+// their affine parameter maps. A knot inserted for one neighbour reaches the patch's opposite side
+// and from there the next patch, so this runs to a fixed point.
+
+#include "core/model/surface_topology.h"
+#include "core/nurbs/curve.h"
+#include "core/nurbs/surface.h"
+#include "core/util/result.h"
+
+#include <span>
+#include <vector>
+
+namespace mf {
+
+// Along side `side` of patch `patch`, the side parameter s in [s0, s1] is parameter t of curve
+// `curve` in [t0, t1], affinely (t1 < t0 where the side runs the curve backwards).
+struct PatchBoundary {
+    int patch = -1;
+    PatchSideIndex side = kBottom;
+    int curve = -1;
+    double t0 = 0, t1 = 0;
+    double s0 = 0, s1 = 0;
+};
+
+// Knots closer than this (relative to a domain's length) are one knot: the same knot mapped
+// through two affine maps may differ in its last bits.
+inline constexpr double kKnotMergeTolerance = 1e-9;
+// A knot line can come back to a patch it started from, round a loop of patches (the face has
+// such loops, e.g. round the mouth and nose), through a chain of affine maps that is not quite
+// the identity: it arrives next to itself. Such a knot is not inserted (the seam it would cross
+// then keeps slightly different knots there), else every pass would add another near-copy.
+inline constexpr double kKnotNearTolerance = 5e-3;
+
+// Refines the patches (all of one degree per direction, clamped) until the fixed point; fails if
+// that takes more than maxPasses passes over the records (a network whose knot lines never close).
+Status harmoniseKnots(std::span<Surface<double>> patches, std::span<const PatchBoundary> boundaries, int maxPasses = 64);
+
+// The curve refined so that, over every record's range, its knots are that record's side knots
+// (and full multiplicity at the range's ends): its control points there are the patch's boundary
+// row. The curve does not move.
+Result<Curve<double>> refineCurveToBoundaries(const Curve<double>& curve, int curveId, std::span<const Surface<double>> patches,
+                                              std::span<const PatchBoundary> boundaries);
+
+}  // namespace mf

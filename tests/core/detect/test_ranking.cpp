@@ -1,0 +1,50 @@
+#include "core/detect/ranking.h"
+
+#include <catch2/catch.hpp>
+
+using namespace mf::detect;
+
+namespace {
+
+// A face with eyes at (x, y) and (x + d, y), upright.
+Face face(float x, float y, float d, double score) {
+    return faceFromEyes({x, y}, {x + d, y}, FaceBoxConfig{}, score);
+}
+
+}  // namespace
+
+TEST_CASE("isUnderFace: parts and bodies under a face, not neighbours or a second head", "[detect][ranking]") {
+    const ScanConfig scan;
+    const FaceBoxConfig box;
+    const Face upper = face(100, 100, 24, 1.0);
+    CHECK(isUnderFace(face(106, 126, 12, 2.0), upper, scan, box));        // mouth corners, 1.1 d down
+    CHECK(isUnderFace(face(100, 170, 26, 2.0), upper, scan, box));        // collar, 2.9 d down, same scale
+    CHECK_FALSE(isUnderFace(face(106, 100, 12, 2.0), upper, scan, box));  // on the eye line (inner corners)
+    CHECK_FALSE(isUnderFace(face(100, 190, 24, 2.0), upper, scan, box));  // 3.75 d down: room for a head
+    CHECK_FALSE(isUnderFace(face(100, 150, 40, 2.0), upper, scan, box));  // much larger: not a part
+    CHECK_FALSE(isUnderFace(face(170, 126, 12, 2.0), upper, scan, box));  // beside the face's box
+    CHECK_FALSE(isUnderFace(upper, face(106, 126, 12, 2.0), scan, box));  // the face is above its mouth
+    // Tilt: "under" follows the face's own axis (eye line turned 30 degrees clockwise on screen).
+    const Face tilted = faceFromEyes({100, 100}, {120.8f, 112}, box, 1.0);  // d = 24
+    CHECK(isUnderFace(face(82, 128, 10, 2.0), tilted, scan, box));
+    CHECK_FALSE(isUnderFace(face(118, 100, 10, 2.0), tilted, scan, box));  // above its eye line
+}
+
+TEST_CASE("rankFaces keeps the face, not a better-scoring pair under it", "[detect][ranking]") {
+    DetectorConfig config;
+    const std::vector<Face> faces = {face(100, 100, 24, 1.0), face(106, 128, 12, 2.0), face(300, 100, 24, 0.5)};
+    const std::vector<Face> kept = rankFaces(faces, config);
+    REQUIRE(kept.size() == 2);
+    CHECK(kept[0].leftEye == cv::Point2f(100, 100));  // sorted by score; the mouth pair is gone
+    CHECK(kept[1].leftEye == cv::Point2f(300, 100));  // a neighbour at the same height stays
+    // The document's search alone (scan off) only drops overlaps by IoU: the small box stays.
+    config.scan.enabled = false;
+    CHECK(rankFaces(faces, config).size() == 3);
+}
+
+TEST_CASE("rankFaces: of overlapping boxes the better score wins", "[detect][ranking]") {
+    const DetectorConfig config;
+    const std::vector<Face> kept = rankFaces({face(100, 100, 24, 0.5), face(102, 93, 24, 0.9)}, config);  // eyes, brows
+    REQUIRE(kept.size() == 1);
+    CHECK(kept[0].score == 0.9);
+}
