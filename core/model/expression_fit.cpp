@@ -1,6 +1,7 @@
 #include "core/model/expression_fit.h"
 
 #include "core/model/scan_cavities.h"
+#include "core/nurbs/joints.h"
 
 #include "core/util/format.h"
 
@@ -95,8 +96,9 @@ Result<ExpressionFitter> ExpressionFitter::create(const SurfaceModel& neutral, s
     f.smoothWeight_ = options.smoothness * dataCount / static_cast<double>(std::max<size_t>(f.smoothRows_.size(), 1));
     f.ridgeWeight_ = options.ridge * dataCount / static_cast<double>(std::max(f.logicalCount_, 1));
     f.seamWeight_ = options.seamPenalty;
+    f.jointWeight_ = options.jointWeight * dataCount;
     SymmetricPattern pattern(f.logicalCount_);
-    for (const auto* rows : {&f.dataRows_, &f.smoothRows_, &f.seamRows_})
+    for (const auto* rows : {&f.dataRows_, &f.smoothRows_, &f.seamRows_, &f.jointRows_})
         for (const Row& row : *rows) pattern.couple(row.index);
     f.planned_ = EnvelopeCholesky(pattern);
     auto full = f.assemble(std::vector<char>(static_cast<size_t>(f.logicalCount_), 0));
@@ -208,6 +210,19 @@ void ExpressionFitter::addBendingRows() {
                     mergeTerms(row.index, row.coef, 0.0);
                     if (!row.index.empty()) smoothRows_.push_back(std::move(row));
                 }
+        // C1 across the net's C0 joints, as in the neutral fit (core/nurbs/joints.h).
+        for (int dir = 0; dir < 2; ++dir) {
+            const int other = dir == 0 ? surface.cols : surface.rows;
+            for (const C0Joint& jt : dir == 0 ? c0Joints(surface.knotsU, surface.degreeU, surface.rows)
+                                              : c0Joints(surface.knotsV, surface.degreeV, surface.cols))
+                for (int o = 0; o < other; ++o) {
+                    auto at = [&](int i) { return dir == 0 ? logical(i, o) : logical(o, i); };
+                    const double sum = jt.left + jt.right;
+                    Row row{{at(jt.index - 1), at(jt.index), at(jt.index + 1)}, {-jt.right / sum, 1.0, -jt.left / sum}};
+                    mergeTerms(row.index, row.coef, 1e-13);
+                    if (!row.index.empty()) jointRows_.push_back(std::move(row));
+                }
+        }
     }
 }
 
@@ -260,6 +275,7 @@ Result<EnvelopeCholesky> ExpressionFitter::assemble(const std::vector<char>& fix
     add(dataRows_, 1.0);
     add(smoothRows_, smoothWeight_);
     add(seamRows_, seamWeight_);
+    add(jointRows_, jointWeight_);
     // A fixed unknown's equation is x = 0 (its right-hand side is zero).
     for (int k = 0; k < logicalCount_; ++k) system.addDiagonal(k, fixed[static_cast<size_t>(k)] ? 1.0 : ridgeWeight_);
     if (Status s = system.factor(); !s) return Error{"the expression fit's system: " + s.message()};

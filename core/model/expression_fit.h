@@ -68,6 +68,7 @@ struct ExpressionFitOptions {
     double smoothness = 0.01;      // bending term weight, relative to the data
     double ridge = 1e-6;           // pull towards zero, relative to the data
     double seamPenalty = 1e4;      // augmented Lagrangian penalty, relative to one data row
+    double jointWeight = 1000;     // C1 across the nets' C0 joints, per row, relative to all the data
     double seamTolerance = 1e-13;  // cm: the largest seam gap the solve accepts
     int maxSeamIterations = 200;
     // Deltas below this (cm) in a first solve are fixed at exactly zero and the rest solved again,
@@ -152,8 +153,8 @@ private:
     std::vector<glm::dvec3> neutralScan_;
     std::vector<ScanFoot> feet_;
     std::vector<glm::dvec3> neutralPoints_;              // S(u_k, v_k) per foot
-    std::vector<Row> dataRows_, smoothRows_, seamRows_;  // dataRows_[k] belongs to feet_[k]
-    double smoothWeight_ = 0, ridgeWeight_ = 0, seamWeight_ = 0;
+    std::vector<Row> dataRows_, smoothRows_, seamRows_, jointRows_;  // dataRows_[k] belongs to feet_[k]
+    double smoothWeight_ = 0, ridgeWeight_ = 0, seamWeight_ = 0, jointWeight_ = 0;
     EnvelopeCholesky planned_;  // the ordering and envelope, no values yet
     EnvelopeCholesky full_;     // the factored system with every unknown free
     double neutralRms_ = 0, neutralMax_ = 0;

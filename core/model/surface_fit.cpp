@@ -1,6 +1,7 @@
 #include "core/model/surface_fit.h"
 
 #include "core/nurbs/closest_point.h"
+#include "core/nurbs/joints.h"
 #include "core/util/envelope_cholesky.h"
 
 #include <glm/geometric.hpp>
@@ -108,27 +109,19 @@ Result<SurfaceFitResult> fitSurfaceInterior(const Surface<double>& surface, std:
                     }
             }
     }
-    // C1 across interior knots of full multiplicity (a cubic is only C0 there): the net's two legs
-    // at that control point must be parallel, in the ratio of the knot spans beside it,
-    //   (dr + dl) P_k - dr P_k-1 - dl P_k+1 = 0   (The NURBS Book eq. 2.10 at a C0 joint),
-    // so that knots inserted for a neighbour's corner or a split do not let the fit crease the patch.
+    // C1 across the representation's C0 joints (core/nurbs/joints.h), so that knots inserted for
+    // a neighbour's corner or a split do not let the fit crease the patch.
     std::vector<Row> joints;
     for (int dir = 0; dir < 2; ++dir) {
-        const std::vector<double>& knots = dir == 0 ? s.knotsU : s.knotsV;
-        const int p = dir == 0 ? s.degreeU : s.degreeV, count = dir == 0 ? s.rows : s.cols, other = dir == 0 ? s.cols : s.rows;
-        for (int k = 1; k + 1 < count; ++k) {
-            // Control point k is a C0 joint if knots k+1 .. k+p are equal (clamped ends excluded).
-            const double x = knots[static_cast<size_t>(k + 1)];
-            if (knots[static_cast<size_t>(k + p)] != x) continue;
-            const double dl = x - knots[static_cast<size_t>(k)], dr = knots[static_cast<size_t>(k + p + 1)] - x;
-            if (!(dl > 0 && dr > 0)) continue;
+        const int other = dir == 0 ? s.cols : s.rows;
+        for (const C0Joint& jt : dir == 0 ? c0Joints(s.knotsU, s.degreeU, s.rows) : c0Joints(s.knotsV, s.degreeV, s.cols))
             for (int o = 0; o < other; ++o) {
                 auto at = [&](int i) { return dir == 0 ? column(i, o) : column(o, i); };
-                Row r{{at(k - 1), at(k), at(k + 1)}, {-dr / (dl + dr), 1.0, -dl / (dl + dr)}};
+                const double sum = jt.left + jt.right;
+                Row r{{at(jt.index - 1), at(jt.index), at(jt.index + 1)}, {-jt.right / sum, 1.0, -jt.left / sum}};
                 if (r.column[0] < 0 && r.column[1] < 0 && r.column[2] < 0) continue;
                 joints.push_back(std::move(r));
             }
-        }
     }
 
     for (int iteration = 0; iteration < std::max(1, options.iterations); ++iteration) {

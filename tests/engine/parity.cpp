@@ -4,6 +4,9 @@
 
 #include <glm/trigonometric.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 namespace mf::test {
 
 double gridParameter(double start, double end, int i, int count) {
@@ -22,15 +25,32 @@ std::vector<SurfaceSample> gridSamples(const std::vector<Surface<double>>& surfa
     return samples;
 }
 
+namespace {
+
+// t moved just past a full-multiplicity interior knot within 1e-12 of it (to its other side), or t.
+double onJoint(const std::vector<double>& knots, int degree, double t) {
+    const double range = knots.back() - knots.front();
+    for (size_t k = static_cast<size_t>(degree) + 1; k + static_cast<size_t>(degree) + 1 < knots.size(); ++k)
+        if (std::abs(knots[k] - t) <= 1e-12 * range && knotMultiplicity<double>(knots, knots[k]) >= degree)
+            return t <= knots[k] ? knots[k] + 1e-9 * range : knots[k] - 1e-9 * range;
+    return t;
+}
+
+}  // namespace
+
 Parity compareWithReference(const std::vector<Surface<double>>& surfaces, const std::vector<SurfaceSample>& samples,
                             std::span<const gpu::GpuVertex> vertices) {
     REQUIRE(vertices.size() == samples.size());
-    std::vector<Vec3<double>> points, normals;
+    std::vector<Vec3<double>> points, normals, otherSide;
     Vec3<double> lo(1e300), hi(-1e300);
     for (const SurfaceSample& s : samples) {
         const Surface<double>& surface = surfaces[static_cast<size_t>(s.surface)];
         points.push_back(surfacePoint(surface, s.u, s.v));
         normals.push_back(surfaceNormal(surface, s.u, s.v));
+        // On a C0 joint of the representation (core/nurbs/joints.h) the normal has two one-sided
+        // values; float may round the parameter to the other side of the knot: either is right.
+        const double u = onJoint(surface.knotsU, surface.degreeU, s.u), v = onJoint(surface.knotsV, surface.degreeV, s.v);
+        otherSide.push_back(u != s.u || v != s.v ? surfaceNormal(surface, u, v) : normals.back());
         lo = glm::min(lo, points.back());
         hi = glm::max(hi, points.back());
     }
@@ -39,8 +59,9 @@ Parity compareWithReference(const std::vector<Surface<double>>& surfaces, const 
     for (size_t k = 0; k < points.size(); ++k) {
         const Vec3<double> p(vertices[k].position), n(vertices[k].normal);
         parity.maxPositionError = std::max(parity.maxPositionError, glm::length(p - points[k]) / diagonal);
-        const double cosine = std::clamp(glm::dot(glm::normalize(n), normals[k]), -1.0, 1.0);
-        parity.maxNormalDegrees = std::max(parity.maxNormalDegrees, glm::degrees(std::acos(cosine)));
+        const double cosine = std::clamp(std::max(glm::dot(glm::normalize(n), normals[k]), glm::dot(glm::normalize(n), otherSide[k])), -1.0, 1.0);
+        const double degrees = glm::degrees(std::acos(cosine));
+        if (degrees > parity.maxNormalDegrees) parity.maxNormalDegrees = degrees, parity.worstNormal = samples[k];
     }
     return parity;
 }

@@ -17,6 +17,7 @@ struct SurfaceSample {
 struct Parity {
     double maxPositionError = 0;  // relative to the bounding-box diagonal of the reference points
     double maxNormalDegrees = 0;
+    SurfaceSample worstNormal{-1, 0, 0};  // where the normals differ most
 };
 
 // vertices[k] is the GPU's evaluation of samples[k].

@@ -106,6 +106,10 @@ ReadBack readIges(const std::string& path, const char* cascadeUnit) {
     ReadBack out;
     IGESControl_Reader reader;
     Interface_Static::SetCVal("xstep.cascade.unit", cascadeUnit);
+    // By default OCCT splits a B-spline curve at knots where it is only C0 (the generic face's
+    // curves carry full-multiplicity knots where the surfaces' corners meet them) into a wire of
+    // pieces; keep each curve one edge, as it is in the file.
+    Interface_Static::SetIVal("read.iges.bspline.continuity", 0);
     transfer(reader, path, out);
     if (!out.loaded) return out;
     const Handle(Transfer_TransientProcess) process = reader.WS()->TransferReader()->TransientProcess();
@@ -125,13 +129,25 @@ ReadBack readIges(const std::string& path, const char* cascadeUnit) {
     return out;
 }
 
+// A parameter on an interior knot of full multiplicity (a C0 joint of the representation) has
+// two one-sided derivatives, and each library may pick either: a sample there moves off the joint
+// by 1e-7 of the domain, to the same side for both.
+static double offJoint(const std::vector<double>& knots, int degree, double t) {
+    const double start = knots[static_cast<size_t>(degree)], end = knots[knots.size() - 1 - static_cast<size_t>(degree)];
+    // Near, not only on: OCCT finds spans with a tolerance (a joint at 0.5000000000000001 is at 0.5 to it).
+    int multiplicity = 0;
+    for (double k : knots) multiplicity += std::abs(k - t) <= 1e-12 * (end - start) ? 1 : 0;
+    if (t <= start || t >= end || multiplicity < degree) return t;
+    return t + 1e-7 * (end - start);
+}
+
 Deviation compareSurface(const Surface<double>& s, const TopoDS_Face& face, int grid) {
     Deviation d;
     BRepAdaptor_Surface adaptor(face, Standard_False);  // the surface itself, not the face's UV box
     for (int a = 0; a < grid; ++a)
         for (int b = 0; b < grid; ++b) {
-            const double u = s.uStart() + (s.uEnd() - s.uStart()) * a / (grid - 1);
-            const double v = s.vStart() + (s.vEnd() - s.vStart()) * b / (grid - 1);
+            const double u = offJoint(s.knotsU, s.degreeU, s.uStart() + (s.uEnd() - s.uStart()) * a / (grid - 1));
+            const double v = offJoint(s.knotsV, s.degreeV, s.vStart() + (s.vEnd() - s.vStart()) * b / (grid - 1));
             const auto ours = surfaceDerivatives(s, u, v, 1);
             const Vec3<double> normal = surfaceNormal(s, u, v);
             gp_Pnt p;
@@ -189,7 +205,7 @@ Deviation compareCurve(const Curve<double>& c, const TopoDS_Edge& edge, int samp
         return d;
     }
     for (int k = 0; k < samples; ++k) {
-        const double u = c.domainStart() + (c.domainEnd() - c.domainStart()) * k / (samples - 1);
+        const double u = offJoint(c.knots, c.degree, c.domainStart() + (c.domainEnd() - c.domainStart()) * k / (samples - 1));
         const auto ours = curveDerivatives(c, u, 1);
         gp_Pnt p;
         gp_Vec du;

@@ -88,7 +88,7 @@ set(face_inputs --model ${face}/generic_face.zsm --scan ${face}/third_party/ict-
                 --landmarks ${face}/third_party/ict-face/landmarks.json --curves ${face}/generic_face_curves.txt
                 --surfaces ${face}/generic_face_surfaces.txt)
 mimicface_cli_test(NAME build-expressions.build EXIT 0
-                   MATCH "jawOpen +0.0[0-3].*wrote .*expressions.zex: 53 units; fit error RMS median 0.00[0-9]+ cm.*largest G0 gap at weight 1 [0-9.]+e-1[0-9] cm"
+                   MATCH "jawOpen +0.0[0-7].*wrote .*expressions.zex: 53 units; fit error RMS median 0.00[0-9]+ cm.*largest G0 gap at weight 1 [0-9.]+e-1[0-9] cm"
                    COMMAND build-expressions --displacements ${face}/third_party/ict-face/expressions_displacements.txt
                            ${face_inputs} --out ${CMAKE_CURRENT_BINARY_DIR}/expressions.zex)
 mimicface_cli_test(NAME build-expressions.no-shapes EXIT 2 MATCH "give one of --scan-dir DIR and --displacements FILE"

@@ -104,10 +104,11 @@ TEST_CASE("the generic face's mirror map: statistics, one-to-one, feature pairs"
                           << s.maxFallbackError << " of the diagonal, cross-check rejections " << s.rejectedByFeatures);
     CHECK(s.logicalPoints == doc.logicalCount());
     CHECK(s.matched() + s.unmatched == s.logicalPoints);
-    // Today's figures (assets/generic_face.*: 3,336 logical points): 1,633 exact, 3,285 in all.
-    CHECK(s.exactPairs * 2 + s.exactOnPlane >= 1600);
-    CHECK(s.matched() >= 3250);
-    CHECK(s.unmatched <= 60);
+    // Today's figures (assets/generic_face.*: 6,336 logical points): 1,801 exact, 6,177 in all.
+    // The scan is not symmetric, so the harmonised knots of left and right patches differ.
+    CHECK(s.exactPairs * 2 + s.exactOnPlane >= 1750);
+    CHECK(s.matched() >= 6100);
+    CHECK(s.unmatched <= 200);
     CHECK(s.maxFallbackError <= MirrorOptions{}.fallbackTolerance);
 
     const double diagonal = doc.diagonal();
@@ -134,11 +135,12 @@ TEST_CASE("the generic face's mirror map: statistics, one-to-one, feature pairs"
         netCrossChecked += map.match(l) == MirrorMatch::NetCorrespondence;
     }
     CHECK(netCrossChecked == 2 * s.netPairs + s.netOnPlane);
-    // The cheeks (equal 25 x 17 nets, up to 0.65 % of the diagonal apart) mirror row for row.
-    const Surface<double>& left = doc.surfaces()->features[sfLeftCheek].surface;
+    // A point inside the left cheek has its partner inside the right cheek.
     const int l = doc.logicalPoint({Kind::Surface, sfLeftCheek, 12, 8});
-    const int r = doc.logicalPoint({Kind::Surface, sfRightCheek, left.rows - 1 - 12, 8});
-    CHECK(map.mirrorOf(l) == r);
+    const int r = map.mirrorOf(l);
+    REQUIRE(r >= 0);
+    CHECK(doc.copies(r).size() == 1);
+    CHECK(doc.copies(r)[0].feature == sfRightCheek);
 }
 
 TEST_CASE("mirror editing moves both sides, a point on the plane keeps its x", "[edit][mirror]") {

@@ -1,5 +1,6 @@
 #include "core/io/zsm.h"
 #include "core/model/fidelity.h"
+#include "core/model/scan_cavities.h"
 #include "tests/core/model/generic_face_inputs.h"
 
 #include <catch2/catch.hpp>
@@ -171,22 +172,24 @@ TEST_CASE("fidelity: distances to a curved (rational) surface are closest-point 
     CHECK(f.max == Approx(0.3).margin(1e-9));
 }
 
-TEST_CASE("fidelity: the generic face (G0 by construction; scan distances no worse than measured)",
+TEST_CASE("fidelity: the generic face meets the issue's targets (G0 <= 1e-9 cm, RMS <= 0.05 cm, max <= 0.3 cm)",
           "[model][fidelity][generic-face][assets]") {
     auto model = readZsm(test::kAssetsDir + "/generic_face.zsm");
     if (!model) FAIL(model.error().message);
     const BoundaryContinuity c = measureBoundaryContinuity(*model);
-    CHECK(c.g0Max <= 1e-9);  // the issue's target: neighbours share bit-identical boundaries
+    CHECK(c.g0Max <= 1e-9);  // neighbours share bit-identical boundaries
     CHECK(c.pairs.size() >= 40);
-    CHECK(c.g1MedianDeg <= 40);  // measured 38.3 degrees (the brow folds); a later issue lowers it
+    CHECK(c.g1MedianDeg <= 10);  // measured 7.4 degrees; the largest jumps are the eyes' rims (a later issue)
 
     const ObjMesh& scan = test::genericFaceInputs().scan;
-    const ScanFidelity f = measureScanFidelity(*model, scan.vertices, vertexNormals(scan));
-    // Measured 0.276 cm RMS and 1.89 cm max over 5,019 vertices: above the issue's targets
-    // (0.05 and 0.3 cm); these bounds only catch regressions.
-    CHECK(f.verticesUsed >= 4900);
-    CHECK(f.rms <= 0.29);
-    CHECK(f.max <= 1.95);
-    CHECK(f.verticesUsed + f.excludedNoNormal + f.excludedNormal + f.excludedFar + f.excludedBeyondBoundary ==
+    const std::vector<glm::dvec3> normals = vertexNormals(scan);
+    const ScanFidelity f = measureScanFidelity(*model, scan.vertices, normals, {}, cavityVertices(scan, normals));
+    // Measured 0.039 cm RMS and 0.274 cm max over 4,751 vertices (nostrils and the lips' slit,
+    // 1,322 vertices, are cavities the face spans).
+    INFO("RMS " << f.rms << " cm, max " << f.max << " cm over " << f.verticesUsed << " vertices");
+    CHECK(f.verticesUsed >= 4600);
+    CHECK(f.rms <= 0.05);
+    CHECK(f.max <= 0.3);
+    CHECK(f.verticesUsed + f.excludedNoNormal + f.excludedCavity + f.excludedNormal + f.excludedFar + f.excludedBeyondBoundary ==
           f.verticesTotal);
 }

@@ -3,6 +3,7 @@
 #include "core/io/obj_mesh.h"
 #include "core/io/zcm.h"
 #include "core/model/generic_face.h"
+#include "core/nurbs/knot_ops.h"
 #include "tests/core/model/generic_face_inputs.h"
 
 #include <catch2/catch.hpp>
@@ -20,17 +21,8 @@ const test::GenericFaceInputs& inputs() { return test::genericFaceInputs(); }
 
 }  // namespace
 
-TEST_CASE("generic face: the committed ZCM is build-generic's output (rebuild gives identical bytes)", "[model][generic-face][assets]") {
-    auto built = buildGenericCurves(inputs().scan, inputs().segmentation);
-    if (!built) FAIL(built.error().message);
-    auto text = formatZcm(built->model);
-    REQUIRE(text.ok());
-    auto committed = readTextFile(kAssets + "/generic_face.zcm");
-    REQUIRE(committed.ok());
-    // If this fails after a deliberate change: mimicface build-generic --scan ... --out assets (assets/GENERIC_FACE.md).
-    CHECK(*committed == *text);
-}
-
+// The committed ZCM's bytes are checked with the surfaces (test_generic_surfaces.cpp): its curves
+// carry the surfaces' boundary knots. Here: they are the reverse computation's curves.
 TEST_CASE("generic face: 34 curves of table 5.3, each through its data points to 1e-9 cm", "[model][generic-face][assets]") {
     auto built = buildGenericCurves(inputs().scan, inputs().segmentation);
     if (!built) FAIL(built.error().message);
@@ -43,7 +35,14 @@ TEST_CASE("generic face: 34 curves of table 5.3, each through its data points to
         CHECK(f.description == featureDescription(CurveFeatureID{id}));
         CHECK(f.curve.degree == 3);
         const GenericCurve& data = built->curves[static_cast<size_t>(id)];
-        CHECK(f.curve.numControlPoints() == static_cast<int>(data.dataPoints.size()) + 2);  // the document's n = m + 2
+        const Curve<double>& computed = built->model.features[static_cast<size_t>(id)].curve;
+        CHECK(computed.numControlPoints() == static_cast<int>(data.dataPoints.size()) + 2);  // the document's n = m + 2
+        // The committed curve is the computed one with knots inserted: every computed knot is
+        // there, and the curve has not moved.
+        CHECK(mergeKnotVectors<double>(f.curve.knots, computed.knots, 1e-12) == f.curve.knots);
+        double moved = 0;
+        for (int k = 0; k <= 200; ++k) moved = std::max(moved, glm::distance(curvePoint(f.curve, k / 200.0), curvePoint(computed, k / 200.0)));
+        CHECK(moved <= 1e-12);
         double worst = 0;
         for (size_t k = 0; k < data.dataPoints.size(); ++k)
             worst = std::max(worst, glm::distance(curvePoint(f.curve, data.parameters[k]), data.dataPoints[k]));

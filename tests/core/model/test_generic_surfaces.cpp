@@ -2,7 +2,9 @@
 #include "core/io/landmarks.h"
 #include "core/io/obj_mesh.h"
 #include "core/io/zsm.h"
+#include "core/io/zcm.h"
 #include "core/model/generic_surfaces.h"
+#include "core/model/shared_points.h"
 #include "tests/core/model/generic_face_inputs.h"
 
 #include <catch2/catch.hpp>
@@ -42,12 +44,17 @@ const Built& built() {
 
 }  // namespace
 
-TEST_CASE("generic face: the committed ZSM and edge list are build-generic's output", "[model][generic-face][assets]") {
+TEST_CASE("generic face: the committed ZSM, ZCM and edge list are build-generic's output", "[model][generic-face][assets]") {
     auto text = formatZsm(built().surfaces.model);
     REQUIRE(text.ok());
     auto committed = readTextFile(kAssets + "/generic_face.zsm");
     REQUIRE(committed.ok());
     CHECK(*committed == *text);  // else: mimicface build-generic ... --out assets (assets/GENERIC_FACE.md)
+    auto curves = formatZcm(built().surfaces.curves);
+    REQUIRE(curves.ok());
+    auto committedCurves = readTextFile(kAssets + "/generic_face.zcm");
+    REQUIRE(committedCurves.ok());
+    CHECK(*committedCurves == *curves);
     auto edges = readTextFile(kAssets + "/generic_face_edges.txt");
     REQUIRE(edges.ok());
     CHECK(*edges == formatSharedEdges(sharedEdges(built().surfaces)));
@@ -88,7 +95,7 @@ TEST_CASE("generic face: every surface boundary lies on its curve pieces to 1e-9
 
 TEST_CASE("generic face: G0 gap <= 1e-9 cm on every shared edge; every surface has neighbours", "[model][generic-face][assets]") {
     const std::vector<SharedEdge> edges = sharedEdges(built().surfaces);
-    CHECK(edges.size() == 49);
+    CHECK(edges.size() == 47);
     std::set<int> touched;
     for (const SharedEdge& e : edges) {
         INFO(featureName(e.a) << " / " << featureName(e.b) << " along curve " << e.curve);
@@ -108,6 +115,28 @@ TEST_CASE("generic face: G0 gap <= 1e-9 cm on every shared edge; every surface h
     CHECK(meets(sfLeftEye, sfLeftCheek, cfLeftEye));
     CHECK(meets(sfLeftForehead, sfRightForehead, cfForeheadLine));
     CHECK(meets(sfLeftLowerJaw, sfRightLowerJaw, cfJawLine));
+}
+
+TEST_CASE("generic face: neighbours hold the same control points along their seams, as do the curves",
+          "[model][generic-face][assets]") {
+    // Harmonised knots: the control points of both sides of a seam are the same, bit for bit, on
+    // all but the seams where a knot line came round a loop of patches (knot_harmonisation.h).
+    // Measured when this was written: 40 of 47 edges, 7 ("own" in generic_face_edges.txt) not.
+    const std::vector<SharedEdge> edges = sharedEdges(built().surfaces);
+    int same = 0;
+    for (const SharedEdge& e : edges) same += e.sameControlPoints ? 1 : 0;
+    CHECK(same >= 40);
+    // A point on a shared seam is one logical point of both surfaces and of the curve model.
+    const SharedPoints shared = SharedPoints::find(&built().surfaces.model, &built().surfaces.curves);
+    int withCurve = 0, checked = 0;
+    for (int l = 0; l < shared.logicalCount(); ++l) {
+        const auto copies = shared.copies(l);
+        if (copies.size() < 3) continue;
+        ++checked;
+        withCurve += std::any_of(copies.begin(), copies.end(), [](const ControlPointRef& r) { return r.kind == ControlPointRef::Kind::Curve; }) ? 1 : 0;
+    }
+    CHECK(checked > 300);
+    CHECK(withCurve > 0.9 * checked);  // points shared by surfaces lie on curves, but for the split lines
 }
 
 TEST_CASE("generic face: surface normals point out of the skin, as the scan's do", "[model][generic-face][assets]") {
@@ -137,11 +166,11 @@ TEST_CASE("generic face: surface normals point out of the skin, as the scan's do
 
 TEST_CASE("generic face: the interior fit brings the surfaces closer to the scan", "[model][generic-face][assets]") {
     const auto& fits = built().fits;
-    REQUIRE(fits.size() == static_cast<size_t>(kSurfaceFeatureCount));
+    REQUIRE(fits.size() == built().surfaces.patches.size());
     double before = 0, after = 0;
     size_t points = 0, fitted = 0;
     for (size_t i = 0; i < fits.size(); ++i) {
-        INFO("surface " << i << " " << featureName(SurfaceFeatureID(static_cast<int>(i))));
+        INFO("patch " << i);
         const SurfaceRegionFit& f = fits[i];
         CHECK(f.pointsUsed > 0);
         if (f.fitted) {
@@ -152,8 +181,8 @@ TEST_CASE("generic face: the interior fit brings the surfaces closer to the scan
         after += f.rmsAfter * f.rmsAfter * static_cast<double>(f.pointsUsed);
         points += f.pointsUsed;
     }
-    // Measured when this was written: 17 of 21 fitted; RMS 0.23 cm -> 0.11 cm over 4,443 vertices.
-    CHECK(fitted >= 17);
-    CHECK(std::sqrt(after / static_cast<double>(points)) < 0.12);
-    CHECK(std::sqrt(after / static_cast<double>(points)) < 0.5 * std::sqrt(before / static_cast<double>(points)));
+    // Measured when this was written: all 16 patches fitted; RMS 0.27 cm -> 0.048 cm over 4,372 vertices.
+    CHECK(fitted == fits.size());
+    CHECK(std::sqrt(after / static_cast<double>(points)) < 0.06);
+    CHECK(std::sqrt(after / static_cast<double>(points)) < 0.25 * std::sqrt(before / static_cast<double>(points)));
 }
