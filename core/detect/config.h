@@ -3,6 +3,8 @@
 // values where it gives one (thesis.txt, chapter 4); the others are marked "ours" and explained
 // in core/detect/README.md.
 
+#include <array>
+
 namespace mf::detect {
 
 struct LuminanceConfig {
@@ -93,14 +95,10 @@ struct ScanConfig {
     double scaleStep = 1.4;      // between levels; rule 4's [1/4, 1/2] band spans a factor 2
     // Binarisation of the valley image: at least this fraction darker than the closing (a ratio, so
     // dim and bright faces are treated alike) and at least minValley grey levels (ours).
-    double relativeValley = 0.18;
+    std::array<double, 4> relativeValleys{0.18, 0.0, 0.0, 0.0};  // 0 = unused
+    double sameBlockDistance = 0.05;  // blocks of two thresholds closer than this x face width are one
     int minValley = 10;
     double nearSkinFraction = 0.25;  // blocks count only within this x face width of skin pixels
-    // Eye candidates: local maxima of the valley image smoothed with peakSigma x face width, at
-    // least peakSpacing x face width apart (peaks = true), or the document's blocks' centroids.
-    bool peaks = false;
-    double peakSigma = 0.04;
-    double peakSpacing = 0.1;
     double minBlockArea = 0.004;     // rule 2's area bounds against the face area canonicalFaceWidth^2
     double maxBlockArea = 0.1;
     // Verification in the eye-normalised face (eye distance eyeDistance px, eyes on one row):
