@@ -108,6 +108,16 @@ struct ScanConfig {
     double maxEyeCheekRatio = 0.9;   // mean eye grey / mean grey of the cheek under each eye
     double minBridgeSkin = 0.6;      // skin fraction of the nose bridge between the eyes
     double maxMouthRatio = 0.9;      // darkest row of the mouth band / mean grey of nose and cheeks
+    // Soft verification (softCheck = true): instead of every ratio <= its bound, the margins 1 - ratio
+    // of the ratio relations, each clipped to [-marginClip, marginClip], must add up to minMarginSum.
+    bool softCheck = false;
+    double marginClip = 0.1;
+    double minMarginSum = 0.4;
+    bool useEyeRow = true, useForehead = true;
+    // Grouping (ours, like Viola-Jones' minNeighbors): accepted hypotheses overlapping by IoU >
+    // groupIoU form a group; groups with fewer than minGroupSize members are dropped.
+    int minGroupSize = 1;
+    double groupIoU = 0.3;
     // Rule 5 (eq. 4.9) in the scan: the document's 0.5, or -1 to rely on the checks above only; at
     // the 37 px faces of group photos the eye patches are too small to correlate (README).
     double minCorrelation = -1.0;

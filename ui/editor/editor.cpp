@@ -570,12 +570,21 @@ bool Editor::posed() const {
 void Editor::refreshVisiblePoints() {
     // Edits act on the neutral face: while expressions pose it, its control points would float
     // off the drawn surface, so they are hidden and cannot be picked.
-    const bool all = selectedSurface_ < 0 && selectedCurve_ < 0;
-    visiblePoints_.assign(size_t(document_.logicalCount()), all && !posed());
-    if (all || posed()) return;
-    const auto points = selectedSurface_ >= 0 ? document_.logicalPointsOf(ModelKind::Surfaces, selectedSurface_)
-                                              : document_.logicalPointsOf(ModelKind::Curves, selectedCurve_);
-    for (int l : points) visiblePoints_[size_t(l)] = 1;
+    // With no feature selected, the curve model's points are shown: with the generic face's
+    // harmonised knots they are every seam's points, the handles that move curves and both
+    // neighbours together; all of the surfaces' thousands of points would hide the face. A model
+    // without curves shows every point.
+    const bool none = selectedSurface_ < 0 && selectedCurve_ < 0;
+    const bool curvesOnly = none && document_.curves() && !document_.curves()->features.empty();
+    visiblePoints_.assign(size_t(document_.logicalCount()), none && !curvesOnly && !posed());
+    if ((none && !curvesOnly) || posed()) return;
+    auto show = [&](ModelKind kind, int feature) {
+        for (int l : document_.logicalPointsOf(kind, feature)) visiblePoints_[size_t(l)] = 1;
+    };
+    if (curvesOnly)
+        for (const CurveFeature& f : document_.curves()->features) show(ModelKind::Curves, f.id);
+    else
+        show(selectedSurface_ >= 0 ? ModelKind::Surfaces : ModelKind::Curves, selectedSurface_ >= 0 ? selectedSurface_ : selectedCurve_);
 }
 
 void Editor::log(const std::string& line) {
