@@ -1,12 +1,12 @@
 // mimicface build-generic: the generic face's curve model (and, with a topology file, its surface
 // model) from a real scan, deterministically: the committed assets are this command's output.
 
+#include "core/io/atomic_file.h"
 #include "core/io/landmarks.h"
 #include "core/io/obj_mesh.h"
 #include "core/io/png_writer.h"
 #include "core/io/zcm.h"
 #include "core/io/zsm.h"
-#include "core/io/atomic_file.h"
 #include "core/model/curve_plot.h"
 #include "core/model/generic_face.h"
 #include "core/model/generic_surfaces.h"
@@ -25,7 +25,7 @@ namespace mf::cli {
 
 int runBuildGeneric(CommandArgs args) {
     std::string scanPath, landmarksPath, outDir, curvesPath = "assets/generic_face_curves.txt",
-                surfacesPath = "assets/generic_face_surfaces.txt", plotPath;
+                                                 surfacesPath = "assets/generic_face_surfaces.txt", plotPath;
     ArgParser parser("build-generic",
                      "Builds the generic face from a scan: each of the 34 curve features is reverse-computed\n"
                      "(clamped cubic, chord length, Bessel ends) through its data points, the scan vertices\n"
@@ -34,12 +34,14 @@ int runBuildGeneric(CommandArgs args) {
                      "control points are then fitted to the scan by least squares (boundaries fixed), written to\n"
                      "DIR/generic_face.zsm, and the edges along which they meet to DIR/generic_face_edges.txt.\n"
                      "The output depends only on the inputs' contents: rebuilding gives identical bytes.");
-    parser.option("scan", "OBJ", "the scan mesh, e.g. assets/third_party/ict-face/neutral_face.obj (required)", &scanPath);
+    parser.option("scan", "OBJ", "the scan mesh, e.g. assets/third_party/ict-face/neutral_face.obj (required)",
+                  &scanPath);
     parser.option("landmarks", "FILE", "its 68 Multi-PIE landmark vertices (landmarks.json, required)", &landmarksPath);
     parser.option("out", "DIR", "output folder, created if missing (required)", &outDir);
     parser.option("curves", "FILE", "the segmentation (default assets/generic_face_curves.txt)", &curvesPath);
     parser.option("surfaces", "FILE", "the surface topology (default assets/generic_face_surfaces.txt)", &surfacesPath);
-    parser.option("plot", "PNG", "also write the curves and surfaces projected on the XY plane over the scan", &plotPath);
+    parser.option("plot", "PNG", "also write the curves and surfaces projected on the XY plane over the scan",
+                  &plotPath);
     if (auto exit = parser.parse(args)) return *exit;
     try {
         if (scanPath.empty()) throw UsageError("--scan OBJ is required");
@@ -60,8 +62,9 @@ int runBuildGeneric(CommandArgs args) {
     if (!landmarks) return fail(landmarks.error().message);
     for (size_t i = 0; i < landmarks->size(); ++i)
         if (static_cast<size_t>((*landmarks)[i]) >= scan->vertices.size())
-            return fail(landmarksPath + ": landmark " + std::to_string(i) + " is vertex " + std::to_string((*landmarks)[i]) +
-                        ", outside the scan's " + std::to_string(scan->vertices.size()) + " vertices");
+            return fail(landmarksPath + ": landmark " + std::to_string(i) + " is vertex " +
+                        std::to_string((*landmarks)[i]) + ", outside the scan's " +
+                        std::to_string(scan->vertices.size()) + " vertices");
     auto segmentation = readCurveSegmentation(curvesPath, *landmarks, static_cast<int>(scan->vertices.size()));
     if (!segmentation) return fail(segmentation.error().message);
     auto curves = buildGenericCurves(*scan, *segmentation);
@@ -97,11 +100,13 @@ int runBuildGeneric(CommandArgs args) {
 
     double sum2 = 0;
     size_t used = 0;
-    for (const SurfaceRegionFit& f : *fits) sum2 += f.rmsAfter * f.rmsAfter * static_cast<double>(f.pointsUsed), used += f.pointsUsed;
+    for (const SurfaceRegionFit& f : *fits)
+        sum2 += f.rmsAfter * f.rmsAfter * static_cast<double>(f.pointsUsed), used += f.pointsUsed;
     std::printf("fitted the surfaces' interiors to %zu scan vertices: RMS %.3f cm (per patch, before -> after:", used,
                 used ? std::sqrt(sum2 / static_cast<double>(used)) : 0.0);
     for (size_t i = 0; i < fits->size(); ++i)
-        std::printf(" %zu: %.3f -> %.3f%s", i, (*fits)[i].rmsBefore, (*fits)[i].rmsAfter, (*fits)[i].fitted ? "" : " (not fitted: too few points)");
+        std::printf(" %zu: %.3f -> %.3f%s", i, (*fits)[i].rmsBefore, (*fits)[i].rmsAfter,
+                    (*fits)[i].fitted ? "" : " (not fitted: too few points)");
     std::printf(")\n");
 
     if (!plotPath.empty()) {

@@ -2,12 +2,12 @@
 // modelled region) and how well its surfaces join (G0 gaps, G1 normal jumps along shared
 // boundaries); the measures are core/model/fidelity.h's.
 
+#include "core/io/atomic_file.h"
 #include "core/io/obj_mesh.h"
 #include "core/io/zsm.h"
 #include "core/model/fidelity.h"
-#include "ui/cli/args.h"
-#include "core/io/atomic_file.h"
 #include "core/model/scan_cavities.h"
+#include "ui/cli/args.h"
 #include "ui/cli/json.h"
 #include "ui/commands.h"
 
@@ -148,7 +148,8 @@ int runFidelity(CommandArgs args) {
                   "leave out vertices in cavities (nostrils, the lips' slit): the ray along the normal meets the\n"
                   "scan within CM; 0 keeps them (default 2)",
                   &cavityDepth);
-    parser.option("distances", "CSV", "also write each used vertex's distance: vertex,surface,distance_cm", &distancesPath);
+    parser.option("distances", "CSV", "also write each used vertex's distance: vertex,surface,distance_cm",
+                  &distancesPath);
     parser.flag("json", "print the figures as JSON", &json);
     if (auto exit = parser.parse(args)) return *exit;
     ScanFidelityOptions scanOptions;

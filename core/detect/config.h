@@ -3,8 +3,6 @@
 // values where it gives one (thesis.txt, chapter 4); the others are marked "ours" and explained
 // in core/detect/README.md.
 
-#include <array>
-
 namespace mf::detect {
 
 struct LuminanceConfig {
@@ -95,10 +93,14 @@ struct ScanConfig {
     double scaleStep = 1.4;      // between levels; rule 4's [1/4, 1/2] band spans a factor 2
     // Binarisation of the valley image: at least this fraction darker than the closing (a ratio, so
     // dim and bright faces are treated alike) and at least minValley grey levels (ours).
-    std::array<double, 4> relativeValleys{0.18, 0.0, 0.0, 0.0};  // 0 = unused
-    double sameBlockDistance = 0.05;  // blocks of two thresholds closer than this x face width are one
+    double relativeValley = 0.18;
     int minValley = 10;
     double nearSkinFraction = 0.25;  // blocks count only within this x face width of skin pixels
+    // Eye candidates: local maxima of the valley image smoothed with peakSigma x face width, at
+    // least peakSpacing x face width apart (peaks = true), or the document's blocks' centroids.
+    bool peaks = false;
+    double peakSigma = 0.04;
+    double peakSpacing = 0.1;
     double minBlockArea = 0.004;     // rule 2's area bounds against the face area canonicalFaceWidth^2
     double maxBlockArea = 0.1;
     // Verification in the eye-normalised face (eye distance eyeDistance px, eyes on one row):
@@ -108,16 +110,6 @@ struct ScanConfig {
     double maxEyeCheekRatio = 0.9;   // mean eye grey / mean grey of the cheek under each eye
     double minBridgeSkin = 0.6;      // skin fraction of the nose bridge between the eyes
     double maxMouthRatio = 0.9;      // darkest row of the mouth band / mean grey of nose and cheeks
-    // Soft verification (softCheck = true): instead of every ratio <= its bound, the margins 1 - ratio
-    // of the ratio relations, each clipped to [-marginClip, marginClip], must add up to minMarginSum.
-    bool softCheck = false;
-    double marginClip = 0.1;
-    double minMarginSum = 0.4;
-    bool useEyeRow = true, useForehead = true;
-    // Grouping (ours, like Viola-Jones' minNeighbors): accepted hypotheses overlapping by IoU >
-    // groupIoU form a group; groups with fewer than minGroupSize members are dropped.
-    int minGroupSize = 1;
-    double groupIoU = 0.3;
     // Rule 5 (eq. 4.9) in the scan: the document's 0.5, or -1 to rely on the checks above only; at
     // the 37 px faces of group photos the eye patches are too small to correlate (README).
     double minCorrelation = -1.0;

@@ -29,37 +29,42 @@ std::vector<Block> levelBlocks(const cv::Mat& grey, const cv::Mat& skin, const D
     const double width = scan.canonicalFaceWidth;
     cv::Mat closed;
     const cv::Mat valley = valleyImage(grey, scaledRadius(config.eyes.valleyCloseRadius, width, config.eyes), closed);
+    cv::Mat relative;
+    closed.convertTo(relative, CV_8U, scan.relativeValley);
+    cv::Mat binary = (valley >= relative) & (valley >= scan.minValley);
     cv::Mat nearSkin;
     const int near = std::max(1, static_cast<int>(std::lround(scan.nearSkinFraction * width)));
     cv::dilate(skin, nearSkin, cv::getStructuringElement(cv::MORPH_RECT, {2 * near + 1, 2 * near + 1}));
-    const cv::Mat candidates = nearSkin & (valley >= scan.minValley);
-    if (debug) *debug = cv::Mat::zeros(grey.size(), CV_8U);
+    binary &= nearSkin;
+    binary = closeWithDisk(binary, scaledRadius(config.eyes.blockCloseRadius, width, config.eyes));
+    if (debug) *debug = binary;
 
     std::vector<Block> blocks;
+    if (scan.peaks) {
+        // Local maxima of the smoothed valley image inside the binarised blocks: one per eye even
+        // where the binarisation joins an eye with its brow or a spectacle frame.
+        cv::Mat smooth, widest;
+        cv::GaussianBlur(valley, smooth, {0, 0}, scan.peakSigma * width);
+        const int r = std::max(1, static_cast<int>(std::lround(scan.peakSpacing * width)));
+        cv::dilate(smooth, widest, cv::getStructuringElement(cv::MORPH_RECT, {2 * r + 1, 2 * r + 1}));
+        const cv::Mat peaks = (smooth >= widest) & binary & (smooth > 0);
+        std::vector<cv::Point> points;
+        cv::findNonZero(peaks, points);
+        for (cv::Point p : points) blocks.push_back({cv::Point2f(p), 1.0});
+        std::sort(blocks.begin(), blocks.end(), [](const Block& a, const Block& b) { return a.centre.x < b.centre.x; });
+        return blocks;
+    }
+    cv::Mat labels, stats, centroids;
+    const int count = cv::connectedComponentsWithStats(binary, labels, stats, centroids, 8, CV_32S);
     const double faceArea = width * width;
-    const double sameBlock = scan.sameBlockDistance * width;
-    for (double threshold : scan.relativeValleys) {
-        if (threshold <= 0.0) continue;
-        cv::Mat relative;
-        closed.convertTo(relative, CV_8U, threshold);
-        cv::Mat binary = (valley >= relative) & candidates;
-        binary = closeWithDisk(binary, scaledRadius(config.eyes.blockCloseRadius, width, config.eyes));
-        if (debug) *debug |= binary;
-        cv::Mat labels, stats, centroids;
-        const int count = cv::connectedComponentsWithStats(binary, labels, stats, centroids, 8, CV_32S);
-        for (int i = 1; i < count; ++i) {
-            const double area = stats.at<int>(i, cv::CC_STAT_AREA);
-            if (area < scan.minBlockArea * faceArea || area > scan.maxBlockArea * faceArea) continue;  // rule 2
-            const cv::Rect b(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
-                             stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
-            const cv::Moments m = cv::moments(labels(b) == i, true);
-            if (eccentricity(m) > config.eyes.maxEccentricity) continue;  // rule 3
-            const cv::Point2f c(b.x + static_cast<float>(m.m10 / m.m00), b.y + static_cast<float>(m.m01 / m.m00));
-            // The same blob found at another threshold: keep the first (the document's) one.
-            if (std::any_of(blocks.begin(), blocks.end(), [&](const Block& o) { return cv::norm(o.centre - c) <= sameBlock; }))
-                continue;
-            blocks.push_back({c, area});
-        }
+    for (int i = 1; i < count; ++i) {
+        const double area = stats.at<int>(i, cv::CC_STAT_AREA);
+        if (area < scan.minBlockArea * faceArea || area > scan.maxBlockArea * faceArea) continue;  // rule 2
+        const cv::Rect b(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
+                         stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
+        const cv::Moments m = cv::moments(labels(b) == i, true);
+        if (eccentricity(m) > config.eyes.maxEccentricity) continue;  // rule 3
+        blocks.push_back({{b.x + static_cast<float>(m.m10 / m.m00), b.y + static_cast<float>(m.m01 / m.m00)}, area});
     }
     std::sort(blocks.begin(), blocks.end(), [](const Block& a, const Block& b) { return a.centre.x < b.centre.x; });
     return blocks;

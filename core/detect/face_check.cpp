@@ -102,22 +102,6 @@ FaceEvidence measureFace(const cv::Mat& grey, const cv::Mat& skin, cv::Point2f l
     cv::minMaxLoc(rows, &darkest);
     e.mouthRatio = ratio(darkest, meanIn(face, noseBand));
 
-    e.faceSkin = cv::mean(faceSkin)[0] / 255.0;
-    const cv::Rect eyeRow(cvRound(l.x - 0.35 * d), cvRound(l.y - 0.2 * d), cvRound(1.7 * d), cvRound(0.4 * d));
-    e.eyeRowRatio = ratio(meanIn(face, eyeRow), meanIn(face, noseBand));
-    e.foreheadRatio = ratio(std::max(eyeL, eyeR), meanIn(face, centred({0.5f * (l.x + r.x), l.y - static_cast<float>(0.45 * d)}, 1.2 * d, 0.2 * d)));
-    {
-        const cv::Rect a = centred(l, 0.7 * d, 0.5 * d), b = centred(r, 0.7 * d, 0.5 * d), all(0, 0, size.width, size.height);
-        if ((a & all) == a && (b & all) == b && a.size() == b.size()) {
-            cv::Mat fa, fb, flipped, result;
-            face(a).convertTo(fa, CV_32F);
-            face(b).convertTo(fb, CV_32F);
-            cv::flip(fb, flipped, 1);
-            cv::matchTemplate(fa, flipped, result, cv::TM_CCOEFF_NORMED);
-            e.eyeSymmetry = result.at<float>(0, 0);
-        }
-    }
-
     // Mirror symmetry about the vertical line between the eyes, from the brows to the mouth.
     const int half = cvRound(0.8 * d), cx = cvRound(0.5 * (l.x + r.x));
     const cv::Rect leftHalf(cx - half, cvRound(l.y - 0.4 * d), half, cvRound(1.8 * d));
@@ -134,24 +118,7 @@ FaceEvidence measureFace(const cv::Mat& grey, const cv::Mat& skin, cv::Point2f l
     return e;
 }
 
-namespace {
-double margin(double ratioValue, double clip) {
-    return std::clamp(1.0 - ratioValue, -clip, clip);
-}
-}  // namespace
-
-double marginSum(const FaceEvidence& e, const ScanConfig& scan) {
-    const double c = scan.marginClip;
-    double sum = margin(e.eyeBridgeRatio, c) + margin(e.eyeCheekRatio, c) + margin(e.mouthRatio, c);
-    if (scan.useEyeRow) sum += margin(e.eyeRowRatio, c);
-    if (scan.useForehead) sum += margin(e.foreheadRatio, c);
-    return sum;
-}
-
 bool acceptFace(const FaceEvidence& e, const ScanConfig& scan) {
-    if (scan.softCheck)
-        return e.inside && e.cheekSkin >= scan.minCheekSkin && e.bridgeSkin >= scan.minBridgeSkin &&
-               e.correlation > scan.minCorrelation && marginSum(e, scan) >= scan.minMarginSum;
     return e.inside && e.cheekSkin >= scan.minCheekSkin && e.bridgeSkin >= scan.minBridgeSkin &&
            e.correlation > scan.minCorrelation && e.eyeBridgeRatio <= scan.maxEyeBridgeRatio &&
            e.eyeCheekRatio <= scan.maxEyeCheekRatio && e.mouthRatio <= scan.maxMouthRatio;

@@ -17,10 +17,6 @@ struct FaceEvidence {
     double bridgeSkin = 0.0;      // skin fraction of the nose bridge between the eyes
     double mouthRatio = 1.0;      // darkest row of the mouth band / mean grey of nose and cheeks
     double symmetry = 0.0;        // correlation of the face (eyes to mouth) with its mirror image
-    double faceSkin = 0.0;        // skin fraction of the whole face box (eq. 4.12)
-    double eyeRowRatio = 1.0;     // mean grey of the eye row (both eyes, frames included) / nose band
-    double eyeSymmetry = 0.0;     // correlation of the left eye region with the mirrored right one
-    double foreheadRatio = 1.0;   // mean eye grey / grey above the brows
     bool inside = false;          // the eye-and-cheek area lies inside the image
 };
 
@@ -35,9 +31,6 @@ cv::Point2f normalisedEye(bool right, const ScanConfig& scan, const FaceBoxConfi
 
 FaceEvidence measureFace(const cv::Mat& grey, const cv::Mat& skin, cv::Point2f leftEye, cv::Point2f rightEye,
                          const ScanConfig& scan, const EyeConfig& eyes, const FaceBoxConfig& box);
-
-// The soft check's sum of clipped margins (ScanConfig::softCheck).
-double marginSum(const FaceEvidence& e, const ScanConfig& scan);
 
 bool acceptFace(const FaceEvidence& e, const ScanConfig& scan);
 

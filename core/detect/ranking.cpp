@@ -22,16 +22,6 @@ bool isUnderFace(const Face& lower, const Face& upper, const ScanConfig& scan, c
 
 std::vector<Face> rankFaces(std::vector<Face> faces, const DetectorConfig& config) {
     const ScanConfig& scan = config.scan;
-    if (scan.enabled && scan.minGroupSize > 1) {
-        std::vector<Face> supported;
-        for (const Face& f : faces) {
-            const auto support = std::count_if(faces.begin(), faces.end(), [&](const Face& o) {
-                return iou(o.boundingBox(), f.boundingBox()) > scan.groupIoU;
-            });
-            if (support >= scan.minGroupSize) supported.push_back(f);
-        }
-        faces = std::move(supported);
-    }
     if (scan.enabled) {
         // The dark pairs under a face's eyes (nostrils, mouth corners, teeth; chin, necklace and
         // collar further down) pass the check at their own scale, their "mouth" being the chin or

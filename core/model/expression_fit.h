@@ -152,7 +152,7 @@ private:
     int logicalCount_ = 0;
     std::vector<glm::dvec3> neutralScan_;
     std::vector<ScanFoot> feet_;
-    std::vector<glm::dvec3> neutralPoints_;              // S(u_k, v_k) per foot
+    std::vector<glm::dvec3> neutralPoints_;                          // S(u_k, v_k) per foot
     std::vector<Row> dataRows_, smoothRows_, seamRows_, jointRows_;  // dataRows_[k] belongs to feet_[k]
     double smoothWeight_ = 0, ridgeWeight_ = 0, seamWeight_ = 0, jointWeight_ = 0;
     EnvelopeCholesky planned_;  // the ordering and envelope, no values yet

@@ -60,7 +60,7 @@ struct ScanFidelity {
         int vertex = 0, surface = 0;
         double distance = 0;  // cm
     };
-    std::vector<VertexDistance> distances;  // of the used vertices, by vertex
+    std::vector<VertexDistance> distances;      // of the used vertices, by vertex
     std::vector<SurfaceScanFidelity> surfaces;  // one per model feature
 };
 

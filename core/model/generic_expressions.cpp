@@ -43,7 +43,8 @@ Status sameBoundaries(const SurfaceModel& model, const GenericSurfaces& built) {
                     a.knotsU == b.knotsU && a.knotsV == b.knotsV;
         for (int i = 0; same && i < a.rows; ++i)
             for (int j = 0; same && j < a.cols; ++j) {
-                const bool splitLine = (part == PatchPart::Lower && j == a.cols - 1) || (part == PatchPart::Upper && j == 0);
+                const bool splitLine =
+                    (part == PatchPart::Lower && j == a.cols - 1) || (part == PatchPart::Upper && j == 0);
                 if ((i == 0 || j == 0 || i == a.rows - 1 || j == a.cols - 1) && !splitLine)
                     same = glm::distance(cartesian(a.at(i, j)), cartesian(b.at(i, j))) <= kGenericJoinTolerance;
             }

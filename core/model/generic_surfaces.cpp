@@ -37,7 +37,8 @@ Result<BuiltSide> buildSide(const GenericCurves& curves, const PatchSide& side, 
     }
     auto joined = joinCurves(pieces, kGenericJoinTolerance);
     if (!joined) return joined.error();
-    for (size_t k = 0; k < out.pieces.size(); ++k) out.pieces[k].s0 = joined->breaks[k], out.pieces[k].s1 = joined->breaks[k + 1];
+    for (size_t k = 0; k < out.pieces.size(); ++k)
+        out.pieces[k].s0 = joined->breaks[k], out.pieces[k].s1 = joined->breaks[k + 1];
     out.curve = std::move(joined->curve);
     return out;
 }
@@ -64,17 +65,24 @@ std::vector<Vec4<double>> sideControlPoints(const Surface<double>& s, PatchSideI
         for (int k = 1; k <= degree; ++k) greville += knots[static_cast<size_t>(i + k)];
         greville /= degree;
         if (greville < lo - tolerance || greville > hi + tolerance) continue;
-        out.push_back(side == kBottom ? s.at(i, 0) : side == kTop ? s.at(i, s.cols - 1) : side == kLeft ? s.at(0, i) : s.at(s.rows - 1, i));
+        out.push_back(side == kBottom ? s.at(i, 0)
+                      : side == kTop  ? s.at(i, s.cols - 1)
+                      : side == kLeft ? s.at(0, i)
+                                      : s.at(s.rows - 1, i));
     }
     return out;
 }
 
 glm::dvec3 boundaryPoint(const Surface<double>& s, PatchSideIndex side, double param) {
     switch (side) {
-        case kBottom: return surfacePoint(s, param, s.vStart());
-        case kTop: return surfacePoint(s, param, s.vEnd());
-        case kLeft: return surfacePoint(s, s.uStart(), param);
-        case kRight: return surfacePoint(s, s.uEnd(), param);
+        case kBottom:
+            return surfacePoint(s, param, s.vStart());
+        case kTop:
+            return surfacePoint(s, param, s.vEnd());
+        case kLeft:
+            return surfacePoint(s, s.uStart(), param);
+        case kRight:
+            return surfacePoint(s, s.uEnd(), param);
     }
     return {};
 }
@@ -100,7 +108,8 @@ Status splitIntoFeatures(GenericSurfaces& out) {
             if (st.part == PatchPart::Lower && pb.side == kTop) continue;
             if (st.part == PatchPart::Upper && pb.side == kBottom) continue;
             const bool alongV = pb.side == kLeft || pb.side == kRight;
-            if (auto c = clip({st.id, pb.side, pb.curve, pb.t0, pb.t1, pb.s0, pb.s1}, alongV ? vLo : 0.0, alongV ? vHi : 1.0))
+            if (auto c = clip({st.id, pb.side, pb.curve, pb.t0, pb.t1, pb.s0, pb.s1}, alongV ? vLo : 0.0,
+                              alongV ? vHi : 1.0))
                 out.boundaries.push_back(*c);
         }
         out.model.features.push_back({st.id, std::string(featureDescription(st.id)), std::move(surface)});
@@ -113,8 +122,10 @@ Status splitIntoFeatures(GenericSurfaces& out) {
 void unifyCopies(GenericSurfaces& out) {
     const SharedPoints shared = SharedPoints::find(&out.model, &out.curves);
     auto point = [&](const ControlPointRef& r) -> Vec4<double>& {
-        return r.kind == ControlPointRef::Kind::Surface ? out.model.features[static_cast<size_t>(r.feature)].surface.at(r.row, r.col)
-                                                        : out.curves.features[static_cast<size_t>(r.feature)].curve.controlPoints[static_cast<size_t>(r.col)];
+        return r.kind == ControlPointRef::Kind::Surface
+                   ? out.model.features[static_cast<size_t>(r.feature)].surface.at(r.row, r.col)
+                   : out.curves.features[static_cast<size_t>(r.feature)]
+                         .curve.controlPoints[static_cast<size_t>(r.col)];
     };
     for (int l = 0; l < shared.logicalCount(); ++l) {
         const auto copies = shared.copies(l);
@@ -134,7 +145,8 @@ Result<GenericSurfaces> buildGenericSurfaces(const GenericCurves& curves, const 
                           "neighbours share their boundary control points (same knots along every seam)"};
     out.parts = topology.surfaces;
     std::vector<bool> split(topology.patches.size(), false);
-    for (const SurfaceTopology& st : topology.surfaces) split[static_cast<size_t>(st.patch)] = split[static_cast<size_t>(st.patch)] || st.part != PatchPart::Whole;
+    for (const SurfaceTopology& st : topology.surfaces)
+        split[static_cast<size_t>(st.patch)] = split[static_cast<size_t>(st.patch)] || st.part != PatchPart::Whole;
     for (size_t p = 0; p < topology.patches.size(); ++p) {
         const PatchTopology& patch = topology.patches[p];
         std::array<Curve<double>, 4> sides;
@@ -152,7 +164,8 @@ Result<GenericSurfaces> buildGenericSurfaces(const GenericCurves& curves, const 
                 collapsed.push_back(curvePoint(curves.model.features[static_cast<size_t>(piece.curve)].curve, t));
             }
             auto side_ = buildSide(curves, side, PatchSideIndex(static_cast<int>(k)), collapsed);
-            if (!side_) return Error{"patch " + patch.name + " side " + std::to_string(k) + ": " + side_.error().message};
+            if (!side_)
+                return Error{"patch " + patch.name + " side " + std::to_string(k) + ": " + side_.error().message};
             sides[k] = std::move(side_->curve);
             for (const SurfaceBoundary& b : side_->pieces)
                 out.patchBoundaries.push_back({static_cast<int>(p), b.side, b.curve, b.t0, b.t1, b.s0, b.s1});
@@ -162,7 +175,8 @@ Result<GenericSurfaces> buildGenericSurfaces(const GenericCurves& curves, const 
         if (split[p]) {
             // The line between the halves is a seam of both halves' neighbours on the left and right.
             const int present = knotMultiplicity<double>(surface->knotsV, 0.5);
-            auto withSplit = refineSurfaceKnots<double>(*surface, Direction::V, std::vector<double>(static_cast<size_t>(surface->degreeV - present), 0.5));
+            auto withSplit = refineSurfaceKnots<double>(
+                *surface, Direction::V, std::vector<double>(static_cast<size_t>(surface->degreeV - present), 0.5));
             if (!withSplit) return Error{"patch " + patch.name + ": " + withSplit.error().message};
             surface = std::move(withSplit);
         }
@@ -214,10 +228,13 @@ std::vector<SharedEdge> sharedEdges(const GenericSurfaces& surfaces, int samples
             const Surface<double>& sa = surfaces.model.features[static_cast<size_t>(a.surface)].surface;
             const Surface<double>& sb = surfaces.model.features[static_cast<size_t>(b.surface)].surface;
             SharedEdge e{a.surface, b.surface, a.side, b.side, a.curve, lo, hi, 0};
-            auto side = [](const SurfaceBoundary& r, double t) { return r.s0 + (t - r.t0) / (r.t1 - r.t0) * (r.s1 - r.s0); };
+            auto side = [](const SurfaceBoundary& r, double t) {
+                return r.s0 + (t - r.t0) / (r.t1 - r.t0) * (r.s1 - r.s0);
+            };
             for (int k = 0; k < samples; ++k) {
                 const double t = lo + (hi - lo) * k / (samples - 1);
-                e.gap = std::max(e.gap, glm::distance(boundaryPoint(sa, a.side, side(a, t)), boundaryPoint(sb, b.side, side(b, t))));
+                e.gap = std::max(
+                    e.gap, glm::distance(boundaryPoint(sa, a.side, side(a, t)), boundaryPoint(sb, b.side, side(b, t))));
             }
             auto points = [&](const Surface<double>& s, const SurfaceBoundary& r) {
                 const double s0 = side(r, lo), s1 = side(r, hi);
@@ -250,7 +267,8 @@ std::string formatSharedEdges(std::span<const SharedEdge> edges) {
         out += ' ';
         out += kSides[e.sideB];
         out += ' ';
-        out += e.curve >= 0 ? std::string(featureName(CurveFeatureID{e.curve})) : "split:" + std::to_string(-1 - e.curve);
+        out +=
+            e.curve >= 0 ? std::string(featureName(CurveFeatureID{e.curve})) : "split:" + std::to_string(-1 - e.curve);
         out += e.sameControlPoints ? " shared\n" : " own\n";
     }
     return out;

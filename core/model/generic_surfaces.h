@@ -42,7 +42,7 @@ struct SurfaceBoundary {
 struct GenericSurfaces {
     SurfaceModel model;  // 21 features, ids and descriptions of table 5.4
     std::vector<SurfaceBoundary> boundaries;
-    CurveModel curves;   // the 34 curves refined to carry the surfaces' boundary knots (same curves)
+    CurveModel curves;  // the 34 curves refined to carry the surfaces' boundary knots (same curves)
     // The patches the features are made of (whole; a split patch is two features), their sides'
     // records, and which patch and part each feature is.
     std::vector<Surface<double>> patches;

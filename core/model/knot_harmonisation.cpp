@@ -13,13 +13,23 @@ struct Knot {
     int multiplicity;
 };
 
-bool alongU(PatchSideIndex side) { return side == kBottom || side == kTop; }
+bool alongU(PatchSideIndex side) {
+    return side == kBottom || side == kTop;
+}
 
-const std::vector<double>& sideKnots(const Surface<double>& s, PatchSideIndex side) { return alongU(side) ? s.knotsU : s.knotsV; }
-int sideDegree(const Surface<double>& s, PatchSideIndex side) { return alongU(side) ? s.degreeU : s.degreeV; }
+const std::vector<double>& sideKnots(const Surface<double>& s, PatchSideIndex side) {
+    return alongU(side) ? s.knotsU : s.knotsV;
+}
+int sideDegree(const Surface<double>& s, PatchSideIndex side) {
+    return alongU(side) ? s.degreeU : s.degreeV;
+}
 
-double toCurve(const PatchBoundary& b, double s) { return b.t0 + (s - b.s0) / (b.s1 - b.s0) * (b.t1 - b.t0); }
-double toSide(const PatchBoundary& b, double t) { return b.s0 + (t - b.t0) / (b.t1 - b.t0) * (b.s1 - b.s0); }
+double toCurve(const PatchBoundary& b, double s) {
+    return b.t0 + (s - b.s0) / (b.s1 - b.s0) * (b.t1 - b.t0);
+}
+double toSide(const PatchBoundary& b, double t) {
+    return b.s0 + (t - b.t0) / (b.t1 - b.t0) * (b.s1 - b.s0);
+}
 
 // Distinct values of a sorted knot vector with their multiplicities, capped at the degree (a
 // clamped end has degree + 1; a neighbour needs degree there).
@@ -34,7 +44,8 @@ std::vector<Knot> distinctKnots(const std::vector<double>& knots, int degree) {
 }
 
 // The knots of record b's side within curve parameters [lo, hi], in curve parameters.
-std::vector<Knot> knotsOnCurve(const Surface<double>& patch, const PatchBoundary& b, double lo, double hi, double tolerance) {
+std::vector<Knot> knotsOnCurve(const Surface<double>& patch, const PatchBoundary& b, double lo, double hi,
+                               double tolerance) {
     std::vector<Knot> out;
     for (const Knot& k : distinctKnots(sideKnots(patch, b.side), sideDegree(patch, b.side))) {
         const double t = toCurve(b, k.value);
@@ -46,7 +57,8 @@ std::vector<Knot> knotsOnCurve(const Surface<double>& patch, const PatchBoundary
 // Merges knot lists (values within tolerance are one knot; the larger multiplicity wins).
 void mergeInto(std::vector<Knot>& into, const std::vector<Knot>& from, double tolerance) {
     for (const Knot& k : from) {
-        auto same = std::find_if(into.begin(), into.end(), [&](const Knot& o) { return std::abs(o.value - k.value) <= tolerance; });
+        auto same = std::find_if(into.begin(), into.end(),
+                                 [&](const Knot& o) { return std::abs(o.value - k.value) <= tolerance; });
         if (same == into.end())
             into.push_back(k);
         else
@@ -57,9 +69,10 @@ void mergeInto(std::vector<Knot>& into, const std::vector<Knot>& from, double to
 // The knots (values in `existing`'s parameters, repeated by multiplicity) that `existing` lacks
 // to carry `wanted`; values inside `tolerance` of an existing knot take its exact value, and the
 // domain's ends are skipped (they are clamped already).
-std::vector<double> knotsToInsert(const std::vector<double>& existing, int degree, const std::vector<Knot>& wanted, double tolerance,
-                                  double nearTolerance) {
-    const double start = existing[static_cast<size_t>(degree)], end = existing[existing.size() - 1 - static_cast<size_t>(degree)];
+std::vector<double> knotsToInsert(const std::vector<double>& existing, int degree, const std::vector<Knot>& wanted,
+                                  double tolerance, double nearTolerance) {
+    const double start = existing[static_cast<size_t>(degree)],
+                 end = existing[existing.size() - 1 - static_cast<size_t>(degree)];
     const std::vector<Knot> have = distinctKnots(existing, degree + 1);
     std::vector<double> out;
     for (const Knot& w : wanted) {
@@ -68,8 +81,10 @@ std::vector<double> knotsToInsert(const std::vector<double>& existing, int degre
         int present = 0;
         bool near = false;
         for (const Knot& h : have) {
-            if (std::abs(h.value - w.value) <= tolerance) value = h.value, present = h.multiplicity;
-            else if (std::abs(h.value - w.value) <= nearTolerance) near = true;
+            if (std::abs(h.value - w.value) <= tolerance)
+                value = h.value, present = h.multiplicity;
+            else if (std::abs(h.value - w.value) <= nearTolerance)
+                near = true;
         }
         for (double x : out)
             if (x != value && std::abs(x - value) <= nearTolerance) near = true;
@@ -104,8 +119,8 @@ Status harmoniseKnots(std::span<Surface<double>> patches, std::span<const PatchB
                     Surface<double>& patch = patches[static_cast<size_t>(r->patch)];
                     std::vector<Knot> mapped;
                     for (const Knot& k : wanted) mapped.push_back({toSide(*r, k.value), k.multiplicity});
-                    const std::vector<double> x = knotsToInsert(sideKnots(patch, r->side), sideDegree(patch, r->side), mapped,
-                                                                kKnotMergeTolerance * std::abs(r->s1 - r->s0),
+                    const std::vector<double> x = knotsToInsert(sideKnots(patch, r->side), sideDegree(patch, r->side),
+                                                                mapped, kKnotMergeTolerance * std::abs(r->s1 - r->s0),
                                                                 kKnotNearTolerance * std::abs(r->s1 - r->s0));
                     if (x.empty()) continue;
                     auto refined = refineSurfaceKnots<double>(patch, alongU(r->side) ? Direction::U : Direction::V, x);
@@ -119,7 +134,8 @@ Status harmoniseKnots(std::span<Surface<double>> patches, std::span<const PatchB
     return Error{"the knots of the patches do not settle in " + std::to_string(maxPasses) + " passes"};
 }
 
-Result<Curve<double>> refineCurveToBoundaries(const Curve<double>& curve, int curveId, std::span<const Surface<double>> patches,
+Result<Curve<double>> refineCurveToBoundaries(const Curve<double>& curve, int curveId,
+                                              std::span<const Surface<double>> patches,
                                               std::span<const PatchBoundary> boundaries) {
     const double tolerance = kKnotMergeTolerance * (curve.domainEnd() - curve.domainStart());
     std::vector<Knot> wanted;

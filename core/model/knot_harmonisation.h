@@ -44,12 +44,14 @@ inline constexpr double kKnotNearTolerance = 5e-3;
 
 // Refines the patches (all of one degree per direction, clamped) until the fixed point; fails if
 // that takes more than maxPasses passes over the records (a network whose knot lines never close).
-Status harmoniseKnots(std::span<Surface<double>> patches, std::span<const PatchBoundary> boundaries, int maxPasses = 64);
+Status harmoniseKnots(std::span<Surface<double>> patches, std::span<const PatchBoundary> boundaries,
+                      int maxPasses = 64);
 
 // The curve refined so that, over every record's range, its knots are that record's side knots
 // (and full multiplicity at the range's ends): its control points there are the patch's boundary
 // row. The curve does not move.
-Result<Curve<double>> refineCurveToBoundaries(const Curve<double>& curve, int curveId, std::span<const Surface<double>> patches,
+Result<Curve<double>> refineCurveToBoundaries(const Curve<double>& curve, int curveId,
+                                              std::span<const Surface<double>> patches,
                                               std::span<const PatchBoundary> boundaries);
 
 }  // namespace mf

@@ -10,8 +10,8 @@ namespace mf {
 namespace {
 
 struct LoopPoint {
-    glm::dvec2 at;   // projected
-    glm::dvec2 uv;   // domain
+    glm::dvec2 at;  // projected
+    glm::dvec2 uv;  // domain
 };
 
 // The boundary loop: bottom (u up), right (v up), top (u down), left (v down); a collapsed side
@@ -34,7 +34,9 @@ std::vector<std::pair<glm::dvec3, glm::dvec2>> boundaryLoop(const Surface<double
     return loop;
 }
 
-double cross2(const glm::dvec2& a, const glm::dvec2& b) { return a.x * b.y - a.y * b.x; }
+double cross2(const glm::dvec2& a, const glm::dvec2& b) {
+    return a.x * b.y - a.y * b.x;
+}
 
 bool inside(const std::vector<LoopPoint>& loop, const glm::dvec2& x) {
     int winding = 0;
@@ -82,8 +84,8 @@ glm::dvec2 meanValueParameters(const std::vector<LoopPoint>& loop, const glm::dv
 
 }  // namespace
 
-ScanRegion scanRegion(const Surface<double>& patch, std::span<const glm::dvec3> vertices, std::span<const glm::dvec3> normals,
-                      const ScanRegionOptions& options) {
+ScanRegion scanRegion(const Surface<double>& patch, std::span<const glm::dvec3> vertices,
+                      std::span<const glm::dvec3> normals, const ScanRegionOptions& options) {
     ScanRegion out;
     const auto loop3 = boundaryLoop(patch, options.samplesPerSide);
     if (loop3.size() < 3) return out;
@@ -96,7 +98,8 @@ ScanRegion scanRegion(const Surface<double>& patch, std::span<const glm::dvec3> 
     }
     if (!(glm::length(normal) > 0)) return out;
     normal = glm::normalize(normal), centre /= static_cast<double>(loop3.size());
-    const glm::dvec3 e1 = glm::normalize(glm::cross(std::abs(normal.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0), normal));
+    const glm::dvec3 e1 =
+        glm::normalize(glm::cross(std::abs(normal.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0), normal));
     const glm::dvec3 e2 = glm::cross(normal, e1);
     auto project = [&](const glm::dvec3& p) { return glm::dvec2(glm::dot(p - centre, e1), glm::dot(p - centre, e2)); };
     std::vector<LoopPoint> loop;

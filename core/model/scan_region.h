@@ -12,8 +12,8 @@
 // scan (a Coons patch over the nose is a centimetre below the ridge, and a closest-point
 // projection there piles the ridge's vertices onto the patch's middle).
 
-#include "core/nurbs/surface.h"
 #include "core/model/surface_fit.h"
+#include "core/nurbs/surface.h"
 
 #include <glm/vec3.hpp>
 
@@ -35,7 +35,7 @@ struct ScanRegion {
 };
 
 // normals[i] belongs to vertices[i] (any length; only its direction is used).
-ScanRegion scanRegion(const Surface<double>& patch, std::span<const glm::dvec3> vertices, std::span<const glm::dvec3> normals,
-                      const ScanRegionOptions& options = {});
+ScanRegion scanRegion(const Surface<double>& patch, std::span<const glm::dvec3> vertices,
+                      std::span<const glm::dvec3> normals, const ScanRegionOptions& options = {});
 
 }  // namespace mf

@@ -5,7 +5,8 @@
 //
 // Each point comes with first-guess parameters (core/model/scan_region.h maps a region onto the
 // patch's domain). The interior control points P minimise
-//   sum_k |S(u_k, v_k) - q_k|^2 + smoothness * n_points / n_terms * sum |second differences of the net - those of the given net|^2
+//   sum_k |S(u_k, v_k) - q_k|^2 + smoothness * n_points / n_terms * sum |second differences of the net - those of the
+//   given net|^2
 // (a discrete bending energy of the change, so sparse regions keep the given net's shape), plus
 // jointWeight * n_points * |C1 defect|^2 at every control point where an interior knot of full multiplicity
 // makes the surface only C0 (knots inserted for neighbours' corners or a split), solved
@@ -27,8 +28,8 @@ namespace mf {
 struct SurfaceFitOptions {
     double smoothness = 0.0003;
     double jointWeight = 1000;  // of C1 across interior C0 knots, per term, times the number of points (each weighs 1)
-    int iterations = 4;     // solves; after each but the last, parameters are corrected
-    size_t minPoints = 16;  // fewer points: the surface is returned unchanged
+    int iterations = 4;         // solves; after each but the last, parameters are corrected
+    size_t minPoints = 16;      // fewer points: the surface is returned unchanged
 };
 
 struct FitSample {

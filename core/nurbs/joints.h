@@ -11,7 +11,7 @@
 namespace mf {
 
 struct C0Joint {
-    int index = 0;  // the control point at the joint; its neighbours are index - 1 and index + 1
+    int index = 0;               // the control point at the joint; its neighbours are index - 1 and index + 1
     double left = 0, right = 0;  // the knot spans beside it: dl, dr
 };
 

@@ -49,7 +49,8 @@ Parity compareWithReference(const std::vector<Surface<double>>& surfaces, const 
         normals.push_back(surfaceNormal(surface, s.u, s.v));
         // On a C0 joint of the representation (core/nurbs/joints.h) the normal has two one-sided
         // values; float may round the parameter to the other side of the knot: either is right.
-        const double u = onJoint(surface.knotsU, surface.degreeU, s.u), v = onJoint(surface.knotsV, surface.degreeV, s.v);
+        const double u = onJoint(surface.knotsU, surface.degreeU, s.u),
+                     v = onJoint(surface.knotsV, surface.degreeV, s.v);
         otherSide.push_back(u != s.u || v != s.v ? surfaceNormal(surface, u, v) : normals.back());
         lo = glm::min(lo, points.back());
         hi = glm::max(hi, points.back());
@@ -59,7 +60,8 @@ Parity compareWithReference(const std::vector<Surface<double>>& surfaces, const 
     for (size_t k = 0; k < points.size(); ++k) {
         const Vec3<double> p(vertices[k].position), n(vertices[k].normal);
         parity.maxPositionError = std::max(parity.maxPositionError, glm::length(p - points[k]) / diagonal);
-        const double cosine = std::clamp(std::max(glm::dot(glm::normalize(n), normals[k]), glm::dot(glm::normalize(n), otherSide[k])), -1.0, 1.0);
+        const double cosine = std::clamp(
+            std::max(glm::dot(glm::normalize(n), normals[k]), glm::dot(glm::normalize(n), otherSide[k])), -1.0, 1.0);
         const double degrees = glm::degrees(std::acos(cosine));
         if (degrees > parity.maxNormalDegrees) parity.maxNormalDegrees = degrees, parity.worstNormal = samples[k];
     }

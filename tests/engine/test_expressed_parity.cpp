@@ -72,9 +72,10 @@ void checkParity(Context& context, const SurfaceModel& neutral, const Expression
         const test::Parity limit = test::compareWithReference(expected, degenerate, degenerateVertices);
         INFO("position " << parity.maxPositionError << " of the diagonal; normal " << plain.maxNormalDegrees
                          << " degrees (" << regular.size() << " samples), at collapsed edges " << limit.maxNormalDegrees
-                         << " (" << degenerate.size() << "); worst regular normal on surface " << plain.worstNormal.surface
-                         << " at (" << plain.worstNormal.u << ", " << plain.worstNormal.v << "), at a collapsed edge on surface "
-                         << limit.worstNormal.surface << " at (" << limit.worstNormal.u << ", " << limit.worstNormal.v << ")");
+                         << " (" << degenerate.size() << "); worst regular normal on surface "
+                         << plain.worstNormal.surface << " at (" << plain.worstNormal.u << ", " << plain.worstNormal.v
+                         << "), at a collapsed edge on surface " << limit.worstNormal.surface << " at ("
+                         << limit.worstNormal.u << ", " << limit.worstNormal.v << ")");
         // Positions: the compute evaluator's parity bound. Normals: float's own precision on this
         // face, which the neutral face already shows (measured: 0.011 degrees, 0.26 at collapsed
         // edges; expressed up to 0.015 and 1.04, the fitted units bending the lips' corners more).

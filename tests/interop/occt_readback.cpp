@@ -133,7 +133,8 @@ ReadBack readIges(const std::string& path, const char* cascadeUnit) {
 // two one-sided derivatives, and each library may pick either: a sample there moves off the joint
 // by 1e-7 of the domain, to the same side for both.
 static double offJoint(const std::vector<double>& knots, int degree, double t) {
-    const double start = knots[static_cast<size_t>(degree)], end = knots[knots.size() - 1 - static_cast<size_t>(degree)];
+    const double start = knots[static_cast<size_t>(degree)],
+                 end = knots[knots.size() - 1 - static_cast<size_t>(degree)];
     // Near, not only on: OCCT finds spans with a tolerance (a joint at 0.5000000000000001 is at 0.5 to it).
     int multiplicity = 0;
     for (double k : knots) multiplicity += std::abs(k - t) <= 1e-12 * (end - start) ? 1 : 0;
@@ -205,7 +206,8 @@ Deviation compareCurve(const Curve<double>& c, const TopoDS_Edge& edge, int samp
         return d;
     }
     for (int k = 0; k < samples; ++k) {
-        const double u = offJoint(c.knots, c.degree, c.domainStart() + (c.domainEnd() - c.domainStart()) * k / (samples - 1));
+        const double u =
+            offJoint(c.knots, c.degree, c.domainStart() + (c.domainEnd() - c.domainStart()) * k / (samples - 1));
         const auto ours = curveDerivatives(c, u, 1);
         gp_Pnt p;
         gp_Vec du;

@@ -584,7 +584,8 @@ void Editor::refreshVisiblePoints() {
     if (curvesOnly)
         for (const CurveFeature& f : document_.curves()->features) show(ModelKind::Curves, f.id);
     else
-        show(selectedSurface_ >= 0 ? ModelKind::Surfaces : ModelKind::Curves, selectedSurface_ >= 0 ? selectedSurface_ : selectedCurve_);
+        show(selectedSurface_ >= 0 ? ModelKind::Surfaces : ModelKind::Curves,
+             selectedSurface_ >= 0 ? selectedSurface_ : selectedCurve_);
 }
 
 void Editor::log(const std::string& line) {

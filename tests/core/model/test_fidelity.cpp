@@ -190,6 +190,7 @@ TEST_CASE("fidelity: the generic face meets the issue's targets (G0 <= 1e-9 cm, 
     CHECK(f.verticesUsed >= 4600);
     CHECK(f.rms <= 0.05);
     CHECK(f.max <= 0.3);
-    CHECK(f.verticesUsed + f.excludedNoNormal + f.excludedCavity + f.excludedNormal + f.excludedFar + f.excludedBeyondBoundary ==
+    CHECK(f.verticesUsed + f.excludedNoNormal + f.excludedCavity + f.excludedNormal + f.excludedFar +
+              f.excludedBeyondBoundary ==
           f.verticesTotal);
 }

@@ -17,13 +17,16 @@ using namespace mf;
 namespace {
 
 const std::string& kAssets = test::kAssetsDir;
-const test::GenericFaceInputs& inputs() { return test::genericFaceInputs(); }
+const test::GenericFaceInputs& inputs() {
+    return test::genericFaceInputs();
+}
 
 }  // namespace
 
 // The committed ZCM's bytes are checked with the surfaces (test_generic_surfaces.cpp): its curves
 // carry the surfaces' boundary knots. Here: they are the reverse computation's curves.
-TEST_CASE("generic face: 34 curves of table 5.3, each through its data points to 1e-9 cm", "[model][generic-face][assets]") {
+TEST_CASE("generic face: 34 curves of table 5.3, each through its data points to 1e-9 cm",
+          "[model][generic-face][assets]") {
     auto built = buildGenericCurves(inputs().scan, inputs().segmentation);
     if (!built) FAIL(built.error().message);
     auto model = readZcm(kAssets + "/generic_face.zcm");  // the committed asset itself
@@ -41,7 +44,8 @@ TEST_CASE("generic face: 34 curves of table 5.3, each through its data points to
         // there, and the curve has not moved.
         CHECK(mergeKnotVectors<double>(f.curve.knots, computed.knots, 1e-12) == f.curve.knots);
         double moved = 0;
-        for (int k = 0; k <= 200; ++k) moved = std::max(moved, glm::distance(curvePoint(f.curve, k / 200.0), curvePoint(computed, k / 200.0)));
+        for (int k = 0; k <= 200; ++k)
+            moved = std::max(moved, glm::distance(curvePoint(f.curve, k / 200.0), curvePoint(computed, k / 200.0)));
         CHECK(moved <= 1e-12);
         double worst = 0;
         for (size_t k = 0; k < data.dataPoints.size(); ++k)
@@ -53,14 +57,16 @@ TEST_CASE("generic face: 34 curves of table 5.3, each through its data points to
     }
 }
 
-TEST_CASE("generic face: every curve ends on a data point of another curve (shared corners)", "[model][generic-face][assets]") {
+TEST_CASE("generic face: every curve ends on a data point of another curve (shared corners)",
+          "[model][generic-face][assets]") {
     const auto& seg = inputs().segmentation;
     for (const CurveDataPoints& c : seg) {
         for (int end : {c.vertices.front(), c.vertices.back()}) {
             INFO("curve " << c.id << " " << c.name << " end vertex " << end);
             bool shared = false;
             for (const CurveDataPoints& other : seg)
-                if (other.id != c.id && std::find(other.vertices.begin(), other.vertices.end(), end) != other.vertices.end())
+                if (other.id != c.id &&
+                    std::find(other.vertices.begin(), other.vertices.end(), end) != other.vertices.end())
                     shared = true;
             CHECK(shared);
         }

@@ -1,8 +1,8 @@
 #include "core/io/atomic_file.h"
 #include "core/io/landmarks.h"
 #include "core/io/obj_mesh.h"
-#include "core/io/zsm.h"
 #include "core/io/zcm.h"
+#include "core/io/zsm.h"
 #include "core/model/generic_surfaces.h"
 #include "core/model/shared_points.h"
 #include "tests/core/model/generic_face_inputs.h"
@@ -44,7 +44,8 @@ const Built& built() {
 
 }  // namespace
 
-TEST_CASE("generic face: the committed ZSM, ZCM and edge list are build-generic's output", "[model][generic-face][assets]") {
+TEST_CASE("generic face: the committed ZSM, ZCM and edge list are build-generic's output",
+          "[model][generic-face][assets]") {
     auto text = formatZsm(built().surfaces.model);
     REQUIRE(text.ok());
     auto committed = readTextFile(kAssets + "/generic_face.zsm");
@@ -93,7 +94,8 @@ TEST_CASE("generic face: every surface boundary lies on its curve pieces to 1e-9
     CHECK(worst <= 1e-9);
 }
 
-TEST_CASE("generic face: G0 gap <= 1e-9 cm on every shared edge; every surface has neighbours", "[model][generic-face][assets]") {
+TEST_CASE("generic face: G0 gap <= 1e-9 cm on every shared edge; every surface has neighbours",
+          "[model][generic-face][assets]") {
     const std::vector<SharedEdge> edges = sharedEdges(built().surfaces);
     CHECK(edges.size() == 47);
     std::set<int> touched;
@@ -133,7 +135,10 @@ TEST_CASE("generic face: neighbours hold the same control points along their sea
         const auto copies = shared.copies(l);
         if (copies.size() < 3) continue;
         ++checked;
-        withCurve += std::any_of(copies.begin(), copies.end(), [](const ControlPointRef& r) { return r.kind == ControlPointRef::Kind::Curve; }) ? 1 : 0;
+        withCurve += std::any_of(copies.begin(), copies.end(),
+                                 [](const ControlPointRef& r) { return r.kind == ControlPointRef::Kind::Curve; })
+                         ? 1
+                         : 0;
     }
     CHECK(checked > 300);
     CHECK(withCurve > 0.9 * checked);  // points shared by surfaces lie on curves, but for the split lines
@@ -143,8 +148,9 @@ TEST_CASE("generic face: surface normals point out of the skin, as the scan's do
     const ObjMesh* scan = &test::genericFaceInputs().scan;
     std::vector<glm::dvec3> normals(scan->vertices.size(), glm::dvec3(0));
     for (const auto& t : scan->triangles) {
-        const glm::dvec3 n = glm::cross(scan->vertices[static_cast<size_t>(t[1])] - scan->vertices[static_cast<size_t>(t[0])],
-                                        scan->vertices[static_cast<size_t>(t[2])] - scan->vertices[static_cast<size_t>(t[0])]);
+        const glm::dvec3 n =
+            glm::cross(scan->vertices[static_cast<size_t>(t[1])] - scan->vertices[static_cast<size_t>(t[0])],
+                       scan->vertices[static_cast<size_t>(t[2])] - scan->vertices[static_cast<size_t>(t[0])]);
         for (int v : t) normals[static_cast<size_t>(v)] += n;
     }
     // The scan's faces wind so that the nose tip (Multi-PIE 30, vertex 4857) faces the viewer, +z.

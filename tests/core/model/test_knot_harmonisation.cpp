@@ -95,11 +95,13 @@ TEST_CASE("knot harmonisation: a T-junction's three patches end up with the same
     auto curve = refineCurveToBoundaries(n.seam, 7, n.patches, n.boundaries);
     REQUIRE(curve.ok());
     REQUIRE(curve->controlPoints.size() == top.size());
-    for (size_t k = 0; k < top.size(); ++k) CHECK(glm::distance(glm::dvec3(curve->controlPoints[k]), glm::dvec3(top[k])) < 1e-12);
+    for (size_t k = 0; k < top.size(); ++k)
+        CHECK(glm::distance(glm::dvec3(curve->controlPoints[k]), glm::dvec3(top[k])) < 1e-12);
 }
 
 TEST_CASE("knot harmonisation: bad records are refused", "[model][knot-harmonisation]") {
     TNetwork n = tNetwork();
     n.boundaries.push_back({5, kTop, 7, 0, 1, 0, 1});
-    CHECK(harmoniseKnots(n.patches, n.boundaries).error().message == "a boundary record names no patch or has an empty range");
+    CHECK(harmoniseKnots(n.patches, n.boundaries).error().message ==
+          "a boundary record names no patch or has an empty range");
 }

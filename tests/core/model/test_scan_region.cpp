@@ -22,7 +22,8 @@ Surface<double> flatPatch() {
         const double s = k / 4.0;
         b.push_back({4 * s, 0, 0}), t.push_back({4 * s, 2, 0}), l.push_back({0, 2 * s, 0}), r.push_back({4, 2 * s, 0});
     }
-    auto patch = coonsPatch(test::curveThrough(b), test::curveThrough(r), test::curveThrough(t), test::curveThrough(l), 1e-12);
+    auto patch =
+        coonsPatch(test::curveThrough(b), test::curveThrough(r), test::curveThrough(t), test::curveThrough(l), 1e-12);
     REQUIRE(patch.ok());
     return *patch;
 }
@@ -35,7 +36,8 @@ TEST_CASE("scan region: mean value parameters reproduce a linear parameterisatio
     const Surface<double> patch = flatPatch();
     std::vector<glm::dvec3> points, normals;
     for (int i = 1; i < 20; ++i)
-        for (int j = 1; j < 10; ++j) points.push_back({0.2 * i, 0.2 * j, 0.01 * std::sin(i + j)}), normals.push_back({0, 0, 1});
+        for (int j = 1; j < 10; ++j)
+            points.push_back({0.2 * i, 0.2 * j, 0.01 * std::sin(i + j)}), normals.push_back({0, 0, 1});
     const ScanRegion region = scanRegion(patch, points, normals);
     REQUIRE(region.samples.size() == points.size());
     double worst = 0;
@@ -74,8 +76,8 @@ TEST_CASE("scan cavities: the floor of a pit is a cavity, the plain around it is
     const std::vector<glm::dvec3> normals = vertexNormals(mesh);
     const std::vector<char> cavity = cavityVertices(mesh, normals, 2.0);
     CHECK(cavity[static_cast<size_t>(at(10, 10))]);  // the pit's floor: its walls are all round
-    CHECK(!cavity[static_cast<size_t>(at(3, 3))]);    // the open plain
-    CHECK(!cavity[static_cast<size_t>(at(6, 10))]);   // the plain 1.5 cm from the pit's rim
+    CHECK(!cavity[static_cast<size_t>(at(3, 3))]);   // the open plain
+    CHECK(!cavity[static_cast<size_t>(at(6, 10))]);  // the plain 1.5 cm from the pit's rim
     int marked = 0;
     for (char c : cavity) marked += c;
     CHECK(marked <= 9 + 16);  // the floor and at most the rim

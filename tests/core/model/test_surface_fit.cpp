@@ -17,15 +17,19 @@ namespace {
 
 // A face-sized square (10 cm) and a bump over it that vanishes on its boundary.
 constexpr double kSide = 10;
-double bump(double x, double y) { return 1.5 * std::sin(M_PI * x / kSide) * std::sin(M_PI * y / kSide); }
+double bump(double x, double y) {
+    return 1.5 * std::sin(M_PI * x / kSide) * std::sin(M_PI * y / kSide);
+}
 
 Surface<double> flatSquare() {
     std::vector<glm::dvec3> b, t, l, r;
     for (int k = 0; k <= 4; ++k) {
         const double s = k / 4.0;
-        b.push_back({kSide * s, 0, 0}), t.push_back({kSide * s, kSide, 0}), l.push_back({0, kSide * s, 0}), r.push_back({kSide, kSide * s, 0});
+        b.push_back({kSide * s, 0, 0}), t.push_back({kSide * s, kSide, 0}), l.push_back({0, kSide * s, 0}),
+            r.push_back({kSide, kSide * s, 0});
     }
-    auto patch = coonsPatch(test::curveThrough(b), test::curveThrough(r), test::curveThrough(t), test::curveThrough(l), 1e-12);
+    auto patch =
+        coonsPatch(test::curveThrough(b), test::curveThrough(r), test::curveThrough(t), test::curveThrough(l), 1e-12);
     REQUIRE(patch.ok());
     return *patch;
 }
@@ -36,7 +40,9 @@ std::vector<FitSample> bumpSamples(int n) {
     for (int i = 1; i < n; ++i)
         for (int j = 1; j < n; ++j) {
             const double u = static_cast<double>(i) / n, v = static_cast<double>(j) / n, x = kSide * u, y = kSide * v;
-            samples.push_back({{x, y, bump(x, y)}, std::clamp(u + 0.02 * std::sin(7.0 * j), 0.0, 1.0), std::clamp(v - 0.02 * std::cos(5.0 * i), 0.0, 1.0)});
+            samples.push_back({{x, y, bump(x, y)},
+                               std::clamp(u + 0.02 * std::sin(7.0 * j), 0.0, 1.0),
+                               std::clamp(v - 0.02 * std::cos(5.0 * i), 0.0, 1.0)});
         }
     return samples;
 }
@@ -54,7 +60,8 @@ void checkBoundaryUntouched(const Surface<double>& fitted, const Surface<double>
 
 }  // namespace
 
-TEST_CASE("interior fit: a flat patch takes the shape of scattered points, boundary untouched", "[model][surface-fit]") {
+TEST_CASE("interior fit: a flat patch takes the shape of scattered points, boundary untouched",
+          "[model][surface-fit]") {
     const Surface<double> flat = flatSquare();
     auto fit = fitSurfaceInterior(flat, bumpSamples(30));
     REQUIRE(fit.ok());
@@ -86,13 +93,15 @@ TEST_CASE("interior fit: a knot of full multiplicity does not let the fit crease
     REQUIRE(fit.ok());
     double worst = 0;
     for (double v : {0.2, 0.5, 0.8}) {
-        const auto below = surfaceDerivatives(fit->surface, 0.37 - 1e-9, v, 1), above = surfaceDerivatives(fit->surface, 0.37 + 1e-9, v, 1);
+        const auto below = surfaceDerivatives(fit->surface, 0.37 - 1e-9, v, 1),
+                   above = surfaceDerivatives(fit->surface, 0.37 + 1e-9, v, 1);
         worst = std::max(worst, glm::length(below[1][0] - above[1][0]) / glm::length(above[1][0]));
     }
     CHECK(worst < 1e-3);
 }
 
-TEST_CASE("interior fit: too few points leave the surface as it is; bad parameters are refused", "[model][surface-fit]") {
+TEST_CASE("interior fit: too few points leave the surface as it is; bad parameters are refused",
+          "[model][surface-fit]") {
     const Surface<double> flat = flatSquare();
     const std::vector<FitSample> one = {{{5, 5, 0.2}, 0.5, 0.5}};
     auto fit = fitSurfaceInterior(flat, one);
