@@ -30,6 +30,15 @@ Result<std::unique_ptr<HeadlessPlayer>> HeadlessPlayer::create(Context& context,
     frame.tessellation = settings.tessellation;
     frame.lighting = settings.lighting;
     p->renderer_->update(frame);
+    if (settings.computeGrid > 0) {
+        auto evaluator = ComputeEvaluator::create(context, *p->model_, settings.computeGrid, settings.computeGrid);
+        if (!evaluator) return evaluator.error();
+        p->evaluator_ = std::move(*evaluator);
+        auto mesh = MeshRenderer::create(context, *p->evaluator_, p->target_->renderPass(), p->target_->samples());
+        if (!mesh) return mesh.error();
+        p->mesh_ = std::move(*mesh);
+        p->mesh_->update(frame);
+    }
     return p;
 }
 
@@ -43,13 +52,18 @@ Status HeadlessPlayer::setWeights(std::span<const double> weights) {
 
 Result<RenderedImage> HeadlessPlayer::render(bool readBack) {
     context_.runOnce([&](VkCommandBuffer cmd) {
-        // The model's tables (knots, patches) are read by the tessellation stages; the blend's own
-        // barriers order the weight upload before it and its output before tessellation.
+        // The model's tables (knots, patches) are read by the tessellation or compute stages; the
+        // blend's own barriers order the weight upload before it and its output before either.
         GpuModel::recordUploadBarrier(cmd, VK_PIPELINE_STAGE_TESSELLATION_CONTROL_SHADER_BIT |
-                                               VK_PIPELINE_STAGE_TESSELLATION_EVALUATION_SHADER_BIT);
+                                               VK_PIPELINE_STAGE_TESSELLATION_EVALUATION_SHADER_BIT |
+                                               VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
         if (blender_) blender_->record(cmd);
+        if (evaluator_) evaluator_->record(cmd);
         target_->begin(cmd, settings_.background);
-        renderer_->record(cmd);
+        if (mesh_)
+            mesh_->record(cmd);
+        else
+            renderer_->record(cmd);
         if (readBack)
             target_->endAndCopy(cmd);
         else

@@ -3,10 +3,12 @@
 // on the GPU, its expression units as morph targets (MorphBlender), and an offscreen target that
 // is rendered again and again with new weights. Per frame: the weights are written to the
 // blender's host-visible buffer, then one submission blends the control nets (compute), draws the
-// tessellated surfaces and, when asked, copies the image back. The camera frames the neutral
-// face's control box once, so that the face does not move as it expresses.
+// surfaces (compute path by default, else tessellation) and, when asked, copies the image back. The camera frames the
+// neutral face's control box once, so that the face does not move as it expresses.
 
+#include "engine/compute_evaluator.h"
 #include "engine/headless_render.h"
+#include "engine/mesh_renderer.h"
 #include "engine/morph_blender.h"
 
 #include <memory>
@@ -19,7 +21,10 @@ struct PlayerSettings {
     int height = 720;
     int samples = 4;
     View view = View::Front;
-    Tessellation tessellation{0, 16.0f, 64};  // adaptive, 16 px edges: the editing default
+    // > 0: the compute path, each surface on a computeGrid x computeGrid grid (25: the editing
+    // default); 0: the tessellation path with `tessellation`.
+    int computeGrid = 25;
+    Tessellation tessellation{0, 16.0f, 64};  // adaptive, 16 px edges
     Lighting lighting;
     float background[4] = {0.03f, 0.035f, 0.045f, 1.0f};
 };
@@ -51,6 +56,8 @@ private:
     std::unique_ptr<MorphBlender> blender_;
     std::unique_ptr<OffscreenTarget> target_;
     std::unique_ptr<SurfaceRenderer> renderer_;
+    std::unique_ptr<ComputeEvaluator> evaluator_;  // the compute path (computeGrid > 0)
+    std::unique_ptr<MeshRenderer> mesh_;
 };
 
 }  // namespace mf

@@ -13,7 +13,12 @@ void main() {
     int i = int(gl_GlobalInvocationID.x);
     if (i >= counts.count) return;
     vec4 blended = base[i];
-    for (int k = 0; k < counts.targets; ++k) blended += weights[k] * deltas[k * counts.count + i];
+    // A unit at weight 0 adds nothing: skipping it (the same branch for every invocation) saves
+    // its reads, and a capture has few units active at a time.
+    for (int k = 0; k < counts.targets; ++k) {
+        const float weight = weights[k];
+        if (weight != 0.0) blended += weight * deltas[k * counts.count + i];
+    }
     float w = max(blended.w, 1e-6);
     controls[i] = vec4(blended.xyz * w, w);
 }

@@ -1,6 +1,7 @@
 // mimicface bench playback: expression playback as the editor does it, headless: per frame the
 // timeline evaluated for every unit, the weights uploaded, the control nets blended on the GPU and
-// the face drawn with adaptive tessellation at 1280 x 720 (no readback, as a window presents).
+// the face drawn as the editor draws it by default (the compute path, 25 x 25 per surface) at
+// 1280 x 720 (no readback, as a window presents).
 
 #include "core/io/expression_file.h"
 #include "core/io/livelink_csv.h"
@@ -37,8 +38,9 @@ int benchPlayback(CommandArgs args) {
     std::string modelPath, expressionFile, capturePath, device;
     ArgParser parser("bench playback",
                      "Plays a Live Link Face capture on the face with all expression units as GPU morph targets:\n"
-                     "frames per second (timeline evaluation, weight upload, blend, adaptive tessellation at\n"
-                     "1280 x 720 with 4x MSAA, offscreen, submit and wait; median of >= 7 runs) against the same\n"
+                     "frames per second (timeline evaluation, weight upload, blend, the editing default's compute\n"
+                     "path at 25 x 25 per surface, 1280 x 720 with 4x MSAA, offscreen, submit and wait; median of\n"
+                     ">= 7 runs) against the same\n"
                      "frame without morphing, and the CPU cost per frame of evaluating the timeline for every\n"
                      "unit and uploading the weights.");
     parser.positional("MODEL", "a .zsm surface model (default: the generic face)", &modelPath, false);
@@ -68,7 +70,7 @@ int benchPlayback(CommandArgs args) {
     Context& c = **context;
     std::vector<Surface<double>> surfaces;
     for (const auto& f : model->features) surfaces.push_back(f.surface);
-    const PlayerSettings settings;  // 1280 x 720, 4x MSAA, adaptive 16 px: the editing default
+    const PlayerSettings settings;  // 1280 x 720, 4x MSAA, compute 25 x 25: the editing default
     auto player = HeadlessPlayer::create(c, surfaces, concatenatedDeltas(*set), settings);
     if (!player) return fail(player.error().message);
     auto still = HeadlessPlayer::create(c, surfaces, {}, settings);
@@ -115,7 +117,8 @@ int benchPlayback(CommandArgs args) {
         out.key("model").value(modelPath).key("capture").value(capturePath);
         out.key("units").value(static_cast<int>(set->units.size())).key("tracks").value(timeline.trackCount());
         out.key("animated_tracks").value(active).key("capture_frames").value(capture->frames);
-        out.key("width").value(settings.width).key("height").value(settings.height).key("tess").value("adaptive");
+        out.key("width").value(settings.width).key("height").value(settings.height).key("path").value("compute");
+        out.key("grid").value(settings.computeGrid);
         out.key("playback_fps").value(1.0 / frame.medianSeconds).key("frame_ms").value(frameMs);
         out.key("frame_best_ms").value(frame.bestSeconds * 1e3).key("neutral_frame_ms").value(neutralMs);
         out.key("timeline_ms_per_frame").value(timelineMs).key("timeline_evaluate_ms").value(evaluateMs);
@@ -127,8 +130,9 @@ int benchPlayback(CommandArgs args) {
     }
     std::printf("bench playback on %s: %zu units, capture %s (%d frames, %d animated tracks)\n", c.deviceName().c_str(),
                 set->units.size(), capturePath.c_str(), capture->frames, active);
-    std::printf("  playback            %7.1f fps (%.2f ms per frame, best %.2f; 1280x720, adaptive, MSAA 4x)\n",
-                1.0 / frame.medianSeconds, frameMs, frame.bestSeconds * 1e3);
+    std::printf("  playback            %7.1f fps (%.2f ms per frame, best %.2f; 1280x720, compute %d x %d, MSAA 4x)\n",
+                1.0 / frame.medianSeconds, frameMs, frame.bestSeconds * 1e3, settings.computeGrid,
+                settings.computeGrid);
     std::printf("  neutral, no morphs  %7.1f fps (%.2f ms per frame)\n", 1.0 / neutral.medianSeconds, neutralMs);
     std::printf("  timeline + upload   %7.4f ms per frame (evaluate %.4f ms, upload %.4f ms)\n", timelineMs, evaluateMs,
                 timelineMs - evaluateMs);

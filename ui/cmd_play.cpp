@@ -85,6 +85,7 @@ int runPlay(CommandArgs args) {
     if (auto exit = parser.parse(args)) return *exit;
 
     PlayerSettings settings;
+    settings.computeGrid = 0;  // offline frames: the tessellation path, exact to the pixel at any size
     double fps = 0, start = 0, end = -1;
     try {
         if (outDir.empty()) throw UsageError("--out DIR is required");

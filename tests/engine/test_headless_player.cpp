@@ -50,6 +50,8 @@ TEST_CASE("the headless player renders frame after frame with new weights", "[en
     PlayerSettings settings;
     settings.width = 160;
     settings.height = 160;
+    settings.computeGrid = GENERATE(25, 0);  // the compute path (the editing default), tessellation
+    INFO("compute grid " << settings.computeGrid);
     auto player = HeadlessPlayer::create(*context, surfacesOf(*face), deltas, settings);
     REQUIRE(player.ok());
     CHECK((*player)->unitCount() == 3);
@@ -61,6 +63,8 @@ TEST_CASE("the headless player renders frame after frame with new weights", "[en
     RenderRequest request;
     request.width = request.height = 160;
     request.tessellation = settings.tessellation;
+    request.computePath = settings.computeGrid > 0;
+    request.computeGrid = settings.computeGrid;
     auto reference = renderHeadless(*context, surfacesOf(*face), request);
     REQUIRE(reference.ok());
     CHECK(difference(*neutral, *reference).pixels == 0);
