@@ -79,15 +79,12 @@ TEST_CASE("the welded mesh of the generic face is watertight: one disk, closed a
         CHECK(mesh->junctionVertices > 0);  // the face's sides are shared in pieces
         // The 21 surfaces tile a disk: one boundary loop (the face's outline, no crack anywhere).
         CHECK(topo.boundaryLoops == 1);
-        // Consistently oriented and manifold but for one sliver: where the right brow patches'
-        // sides fold back at the temple (assets/GENERIC_FACE.md), the two surfaces overlap and
-        // both cover one small triangle, each the other way round (its edge to the neighbours is
-        // used four times, two directed edges twice; Euler characteristic 1 + 1).
-        CHECK(topo.nonManifoldEdges <= 1);
-        CHECK(topo.repeatedDirectedEdges <= 2);
+        // Manifold and consistently oriented: every edge in at most two triangles, each directed
+        // edge once (the first generic face's folded brow patches overlapped on one sliver).
+        CHECK(topo.nonManifoldEdges == 0);
+        CHECK(topo.repeatedDirectedEdges == 0);
         CHECK(topo.euler == 1 + static_cast<long long>(topo.repeatedDirectedEdges) / 2);
-        // Triangles face the way the surfaces' normals do (not all: the folded brow patches turn
-        // their normals over inside some triangles, more of them on a coarse grid).
+        // Every triangle faces the way the surfaces' normals do.
         size_t agree = 0;
         for (size_t t = 0; t < mesh->indices.size(); t += 3) {
             const glm::dvec3 &a = mesh->positions[mesh->indices[t]], &b = mesh->positions[mesh->indices[t + 1]],
@@ -96,7 +93,7 @@ TEST_CASE("the welded mesh of the generic face is watertight: one disk, closed a
                                  mesh->normals[mesh->indices[t + 2]];
             agree += glm::dot(glm::cross(b - a, c - a), n) > 0;
         }
-        CHECK(agree >= mesh->triangleCount() * 94 / 100);
+        CHECK(agree == mesh->triangleCount());
     }
 }
 
