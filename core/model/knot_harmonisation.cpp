@@ -70,7 +70,7 @@ void mergeInto(std::vector<Knot>& into, const std::vector<Knot>& from, double to
 // to carry `wanted`; values inside `tolerance` of an existing knot take its exact value, and the
 // domain's ends are skipped (they are clamped already).
 std::vector<double> knotsToInsert(const std::vector<double>& existing, int degree, const std::vector<Knot>& wanted,
-                                  double tolerance, double nearTolerance) {
+                                  double tolerance) {
     const double start = existing[static_cast<size_t>(degree)],
                  end = existing[existing.size() - 1 - static_cast<size_t>(degree)];
     const std::vector<Knot> have = distinctKnots(existing, degree + 1);
@@ -79,18 +79,8 @@ std::vector<double> knotsToInsert(const std::vector<double>& existing, int degre
         if (w.value <= start + tolerance || w.value >= end - tolerance) continue;
         double value = w.value;
         int present = 0;
-        bool near = false;
-        for (const Knot& h : have) {
-            if (std::abs(h.value - w.value) <= tolerance)
-                value = h.value, present = h.multiplicity;
-            else if (std::abs(h.value - w.value) <= nearTolerance)
-                near = true;
-        }
-        for (double x : out)
-            if (x != value && std::abs(x - value) <= nearTolerance) near = true;
-        // A knot line that came round a loop of patches (see the header); a corner (full
-        // multiplicity) is never such a line's echo and always goes in.
-        if (near && present == 0 && w.multiplicity < degree) continue;
+        for (const Knot& h : have)
+            if (std::abs(h.value - w.value) <= tolerance) value = h.value, present = h.multiplicity;
         for (int k = present; k < w.multiplicity; ++k) out.push_back(value);
     }
     std::sort(out.begin(), out.end());
@@ -120,8 +110,7 @@ Status harmoniseKnots(std::span<Surface<double>> patches, std::span<const PatchB
                     std::vector<Knot> mapped;
                     for (const Knot& k : wanted) mapped.push_back({toSide(*r, k.value), k.multiplicity});
                     const std::vector<double> x = knotsToInsert(sideKnots(patch, r->side), sideDegree(patch, r->side),
-                                                                mapped, kKnotMergeTolerance * std::abs(r->s1 - r->s0),
-                                                                kKnotNearTolerance * std::abs(r->s1 - r->s0));
+                                                                mapped, kKnotMergeTolerance * std::abs(r->s1 - r->s0));
                     if (x.empty()) continue;
                     auto refined = refineSurfaceKnots<double>(patch, alongU(r->side) ? Direction::U : Direction::V, x);
                     if (!refined) return Error{"patch " + std::to_string(r->patch) + ": " + refined.error().message};
@@ -147,7 +136,7 @@ Result<Curve<double>> refineCurveToBoundaries(const Curve<double>& curve, int cu
         mergeInto(wanted, {{b.t0, curve.degree}, {b.t1, curve.degree}}, tolerance);
     }
     std::sort(wanted.begin(), wanted.end(), [](const Knot& x, const Knot& y) { return x.value < y.value; });
-    const std::vector<double> x = knotsToInsert(curve.knots, curve.degree, wanted, tolerance, 0.0);
+    const std::vector<double> x = knotsToInsert(curve.knots, curve.degree, wanted, tolerance);
     return refineKnots<double>(curve, x);
 }
 

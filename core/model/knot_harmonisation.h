@@ -11,7 +11,11 @@
 // row ends. harmoniseKnots inserts knots (The NURBS Book A5.4; the surfaces do not move) until
 // every pair of records on a curve carries the same knots over their common range, mapped through
 // their affine parameter maps. A knot inserted for one neighbour reaches the patch's opposite side
-// and from there the next patch, so this runs to a fixed point.
+// and from there the next patch, so this runs to a fixed point. Where the patches form a loop (the
+// face has them: round the mouth and the nose, round the face through the forehead), a knot line
+// comes back to where it started through a chain of affine maps that is not quite the identity;
+// on the generic face these chains contract, so the echoes converge and merge (kKnotMergeTolerance)
+// within a few passes; a network whose echoes do not is refused after maxPasses.
 
 #include "core/model/surface_topology.h"
 #include "core/nurbs/curve.h"
@@ -36,11 +40,6 @@ struct PatchBoundary {
 // Knots closer than this (relative to a domain's length) are one knot: the same knot mapped
 // through two affine maps may differ in its last bits.
 inline constexpr double kKnotMergeTolerance = 1e-9;
-// A knot line can come back to a patch it started from, round a loop of patches (the face has
-// such loops, e.g. round the mouth and nose), through a chain of affine maps that is not quite
-// the identity: it arrives next to itself. Such a knot is not inserted (the seam it would cross
-// then keeps slightly different knots there), else every pass would add another near-copy.
-inline constexpr double kKnotNearTolerance = 5e-3;
 
 // Refines the patches (all of one degree per direction, clamped) until the fixed point; fails if
 // that takes more than maxPasses passes over the records (a network whose knot lines never close).

@@ -121,13 +121,12 @@ TEST_CASE("generic face: G0 gap <= 1e-9 cm on every shared edge; every surface h
 
 TEST_CASE("generic face: neighbours hold the same control points along their seams, as do the curves",
           "[model][generic-face][assets]") {
-    // Harmonised knots: the control points of both sides of a seam are the same, bit for bit, on
-    // all but the seams where a knot line came round a loop of patches (knot_harmonisation.h).
-    // Measured when this was written: 40 of 47 edges, 7 ("own" in generic_face_edges.txt) not.
-    const std::vector<SharedEdge> edges = sharedEdges(built().surfaces);
-    int same = 0;
-    for (const SharedEdge& e : edges) same += e.sameControlPoints ? 1 : 0;
-    CHECK(same >= 40);
+    // Harmonised knots: the control points of both sides of every seam are the same, bit for bit.
+    for (const SharedEdge& e : sharedEdges(built().surfaces)) {
+        INFO(featureName(e.a) << " / " << featureName(e.b) << " along curve " << e.curve);
+        CHECK(e.sameControlPoints);
+        CHECK(e.controlPoints >= 4);
+    }
     // A point on a shared seam is one logical point of both surfaces and of the curve model.
     const SharedPoints shared = SharedPoints::find(&built().surfaces.model, &built().surfaces.curves);
     int withCurve = 0, checked = 0;
