@@ -39,7 +39,7 @@ struct PatchBoundary {
 
 // Knots closer than this (relative to a domain's length) are one knot: the same knot mapped
 // through two affine maps may differ in its last bits.
-inline constexpr double kKnotMergeTolerance = 1e-9;
+inline constexpr double kKnotMergeTolerance = 1e-12;
 
 // Refines the patches (all of one degree per direction, clamped) until the fixed point; fails if
 // that takes more than maxPasses passes over the records (a network whose knot lines never close).

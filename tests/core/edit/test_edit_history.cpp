@@ -2,10 +2,12 @@
 
 #include "core/io/zcm.h"
 #include "core/io/zsm.h"
+#include "core/model/fidelity.h"
 #include "tests/core/edit/edit_test_support.h"
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstring>
 
 using namespace mf;
@@ -249,4 +251,28 @@ TEST_CASE("reset to generic: a point, a feature, the whole face", "[edit][histor
     // Each reset is undoable.
     REQUIRE(history.undo().ok());
     CHECK(doc.position(0) != cartesian(before[0]));
+}
+
+TEST_CASE("edits keep the generic face watertight: moving every seam point keeps every seam closed",
+          "[edit][history][generic-face]") {
+    // Issue 5: a point on a boundary shared by surfaces (and the curve model) is one logical point.
+    // Move every point that has copies in two or more surfaces, each by its own amount (up to half a
+    // millimetre, an artist's nudge), then measure the seams the way `mimicface fidelity` does.
+    FaceDocument doc = test::openGeneric();
+    EditHistory history(doc);
+    int moved = 0;
+    for (int l = 0; l < doc.logicalCount(); ++l) {
+        int surfaces = 0;
+        for (const ControlPointRef& ref : doc.copies(l)) surfaces += ref.kind == Kind::Surface ? 1 : 0;
+        if (surfaces < 2) continue;
+        const int one[] = {l};
+        REQUIRE(history.moveBy(one, glm::dvec3(0.05 * std::sin(l), 0.04 * std::cos(0.7 * l), 0.03 * std::sin(1.3 * l)))
+                    .ok());
+        ++moved;
+    }
+    CHECK(moved > 700);  // the seams' points (measured: 792)
+    const BoundaryContinuity c = measureBoundaryContinuity(*doc.surfaces());
+    INFO(moved << " seam points moved; largest gap " << c.g0Max << " cm over " << c.pairs.size() << " pairs");
+    CHECK(c.pairs.size() >= 40);  // the seams are still found as seams
+    CHECK(c.g0Max <= 1e-9);
 }
