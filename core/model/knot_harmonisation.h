@@ -13,9 +13,10 @@
 // their affine parameter maps. A knot inserted for one neighbour reaches the patch's opposite side
 // and from there the next patch, so this runs to a fixed point. Where the patches form a loop (the
 // face has them: round the mouth and the nose, round the face through the forehead), a knot line
-// comes back to where it started through a chain of affine maps that is not quite the identity;
-// on the generic face these chains contract, so the echoes converge and merge (kKnotMergeTolerance)
-// within a few passes; a network whose echoes do not is refused after maxPasses.
+// comes back to where it started through a chain of affine maps; on the generic face the echoes
+// land on the knots they came from (within 1e-14 of the domain), and the fixed point is reached
+// in 4 passes. A network whose echoes drift would add a near-copy on every pass: it is refused
+// after maxPasses.
 
 #include "core/model/surface_topology.h"
 #include "core/nurbs/curve.h"
