@@ -77,7 +77,7 @@ mimicface_cli_test(NAME build-generic.missing-scan EXIT 2 MATCH "--scan OBJ is r
 mimicface_cli_test(NAME build-generic.bad-landmarks EXIT 1 MATCH "no \"landmarks_multi_pie68\" array"
                    COMMAND build-generic --scan ${face}/third_party/ict-face/neutral_face.obj
                            --landmarks ${face}/third_party/ict-face/LICENSE --out ${CMAKE_CURRENT_BINARY_DIR}/generic)
-mimicface_cli_test(NAME build-generic.build EXIT 0 MATCH "34 curves through .* 21 surfaces.*49 shared edges"
+mimicface_cli_test(NAME build-generic.build EXIT 0 MATCH "34 curves through .* 21 surfaces.*47 shared edges"
                    COMMAND build-generic --scan ${face}/third_party/ict-face/neutral_face.obj
                            --landmarks ${face}/third_party/ict-face/landmarks.json
                            --curves ${face}/generic_face_curves.txt --surfaces ${face}/generic_face_surfaces.txt

@@ -84,9 +84,9 @@ TEST_CASE("the welded mesh of the generic face is watertight: one disk, closed a
         CHECK(topo.nonManifoldEdges == 0);
         CHECK(topo.repeatedDirectedEdges == 0);
         CHECK(topo.euler == 1 + static_cast<long long>(topo.repeatedDirectedEdges) / 2);
-        // Triangles face the way the surfaces' normals do; not all: along the brows, where the
-        // areas above them meet the eyebrows, the surfaces fold over in a narrow strip (the G1
-        // measure shows it too, 180 degrees at its worst): 32 of 784 triangles at N 5, 0.3 % at N 33.
+        // Triangles face the way the surfaces' normals do; not all: near some patch corners (the
+        // brows' ends, the upper lids, beside the nose) the surfaces turn over in small spots:
+        // 20 of 778 triangles at N 5, 0.2 % at N 33.
         size_t agree = 0;
         for (size_t t = 0; t < mesh->indices.size(); t += 3) {
             const glm::dvec3 &a = mesh->positions[mesh->indices[t]], &b = mesh->positions[mesh->indices[t + 1]],

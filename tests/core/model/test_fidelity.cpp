@@ -179,12 +179,12 @@ TEST_CASE("fidelity: the generic face meets the issue's targets (G0 <= 1e-9 cm, 
     const BoundaryContinuity c = measureBoundaryContinuity(*model);
     CHECK(c.g0Max <= 1e-9);  // neighbours share bit-identical boundaries
     CHECK(c.pairs.size() >= 40);
-    CHECK(c.g1MedianDeg <= 10);  // measured 7.4 degrees; the largest jumps are the eyes' rims (a later issue)
+    CHECK(c.g1MedianDeg <= 10);  // measured 5.4 degrees; the largest jumps are the eyes' rims (a later issue)
 
     const ObjMesh& scan = test::genericFaceInputs().scan;
     const std::vector<glm::dvec3> normals = vertexNormals(scan);
     const ScanFidelity f = measureScanFidelity(*model, scan.vertices, normals, {}, cavityVertices(scan, normals));
-    // Measured 0.039 cm RMS and 0.274 cm max over 4,751 vertices (nostrils and the lips' slit,
+    // Measured 0.041 cm RMS and 0.274 cm max over 4,737 vertices (nostrils and the lips' slit,
     // 1,322 vertices, are cavities the face spans).
     INFO("RMS " << f.rms << " cm, max " << f.max << " cm over " << f.verticesUsed << " vertices");
     CHECK(f.verticesUsed >= 4600);
