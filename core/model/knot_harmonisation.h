@@ -14,7 +14,7 @@
 // and from there the next patch, so this runs to a fixed point. Where the patches form a loop (the
 // face has them: round the mouth and the nose, round the face through the forehead), a knot line
 // comes back to where it started through a chain of affine maps; on the generic face the echoes
-// land on the knots they came from (within 1e-14 of the domain), and the fixed point is reached
+// land on the knots they came from (within kKnotMergeTolerance), and the fixed point is reached
 // in 4 passes. A network whose echoes drift would add a near-copy on every pass: it is refused
 // after maxPasses.
 
