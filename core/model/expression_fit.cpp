@@ -211,18 +211,12 @@ void ExpressionFitter::addBendingRows() {
                     if (!row.index.empty()) smoothRows_.push_back(std::move(row));
                 }
         // C1 across the net's C0 joints, as in the neutral fit (core/nurbs/joints.h).
-        for (int dir = 0; dir < 2; ++dir) {
-            const int other = dir == 0 ? surface.cols : surface.rows;
-            for (const C0Joint& jt : dir == 0 ? c0Joints(surface.knotsU, surface.degreeU, surface.rows)
-                                              : c0Joints(surface.knotsV, surface.degreeV, surface.cols))
-                for (int o = 0; o < other; ++o) {
-                    auto at = [&](int i) { return dir == 0 ? logical(i, o) : logical(o, i); };
-                    const double sum = jt.left + jt.right;
-                    Row row{{at(jt.index - 1), at(jt.index), at(jt.index + 1)}, {-jt.right / sum, 1.0, -jt.left / sum}};
-                    mergeTerms(row.index, row.coef, 1e-13);
-                    if (!row.index.empty()) jointRows_.push_back(std::move(row));
-                }
-        }
+        forEachC1Row(surface.knotsU, surface.degreeU, surface.knotsV, surface.degreeV, surface.rows, surface.cols,
+                     [&](auto a, auto b, auto c, double ca, double cb, double cc) {
+                         Row row{{logical(a[0], a[1]), logical(b[0], b[1]), logical(c[0], c[1])}, {ca, cb, cc}};
+                         mergeTerms(row.index, row.coef, 1e-13);
+                         if (!row.index.empty()) jointRows_.push_back(std::move(row));
+                     });
     }
 }
 

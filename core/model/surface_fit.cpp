@@ -107,18 +107,11 @@ std::vector<Row> thinPlateRows(const Surface<double>& s, const Columns& column, 
 // neighbour's corner or a split do not let the fit crease the patch along a whole isoline.
 std::vector<Row> jointRows(const Surface<double>& s, const Columns& column, double weight) {
     std::vector<Row> out;
-    for (int dir = 0; dir < 2; ++dir) {
-        const int other = dir == 0 ? s.cols : s.rows;
-        for (const C0Joint& jt :
-             dir == 0 ? c0Joints(s.knotsU, s.degreeU, s.rows) : c0Joints(s.knotsV, s.degreeV, s.cols))
-            for (int o = 0; o < other; ++o) {
-                auto at = [&](int i) { return dir == 0 ? column(i, o) : column(o, i); };
-                const double sum = jt.left + jt.right;
-                Row r{
-                    {at(jt.index - 1), at(jt.index), at(jt.index + 1)}, {-jt.right / sum, 1.0, -jt.left / sum}, weight};
-                if (touchesUnknown(r)) out.push_back(std::move(r));
-            }
-    }
+    forEachC1Row(s.knotsU, s.degreeU, s.knotsV, s.degreeV, s.rows, s.cols,
+                 [&](auto a, auto b, auto c, double ca, double cb, double cc) {
+                     Row r{{column(a[0], a[1]), column(b[0], b[1]), column(c[0], c[1])}, {ca, cb, cc}, weight};
+                     if (touchesUnknown(r)) out.push_back(std::move(r));
+                 });
     return out;
 }
 
