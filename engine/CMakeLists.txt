@@ -7,6 +7,7 @@ add_library(mimicface_engine STATIC
   device_selection.cpp
   frame_uniforms.cpp
   gpu_model.cpp
+  patch_seams.cpp
   headless_render.cpp
   headless_player.cpp
   image.cpp

@@ -8,13 +8,13 @@
 
 namespace mf {
 
-gpu::GpuFrame makeGpuFrame(const FrameSettings& s, int fixedLevel, int maxLevel, int captureLevel) {
+gpu::GpuFrame makeGpuFrame(const FrameSettings& s, int fixedLevel, int maxLevel, bool capture) {
     gpu::GpuFrame f{};
     f.viewProjection = s.camera.viewProjection();
     f.eye = glm::vec4(s.camera.eye, 1.0f);
     f.viewport = glm::vec4(float(s.viewport.width), float(s.viewport.height),
                            std::max(s.tessellation.targetEdgePixels, 0.5f), float(maxLevel));
-    f.tessellation = glm::vec4(float(fixedLevel), float(captureLevel), 0, 0);
+    f.tessellation = glm::vec4(float(fixedLevel), capture ? 1.0f : 0.0f, 0, 0);
     const Lighting& l = s.lighting;
     f.lightDirection = glm::vec4(glm::normalize(l.direction), l.ambient);
     f.lightColour = glm::vec4(l.colour, l.diffuse);

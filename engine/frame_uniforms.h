@@ -36,9 +36,8 @@ struct FrameSettings {
     int highlightSurface = -1;     // a surface drawn tinted (the editor's selection); -1: none
 };
 
-// The uniform block for `settings`; fixedLevel and maxLevel already clamped, captureLevel 0 when
-// no vertices are captured.
-gpu::GpuFrame makeGpuFrame(const FrameSettings& settings, int fixedLevel, int maxLevel, int captureLevel);
+// The uniform block for `settings`; fixedLevel and maxLevel already clamped.
+gpu::GpuFrame makeGpuFrame(const FrameSettings& settings, int fixedLevel, int maxLevel, bool capture);
 
 class FrameUniforms {
 public:

@@ -36,6 +36,18 @@ struct GpuPatch {
     int reserved;
 };
 
+// Where the vertices on a patch's boundary are evaluated (engine/patch_seams.h): on an edge or a
+// corner that another surface's patch shares, by that owner patch (its index) at its own
+// tessellation coordinates, so that both sides hold the same bits; -1: by the patch itself.
+// Edges in outer-level order (u = 0, v = 0, u = 1, v = 1); corners (u, v) = (0, 0), (0, 1), (1, 0),
+// (1, 1), index 2 u + v.
+struct GpuPatchSeams {
+    int edgePatch[4];
+    int edgeMap[4];  // the owner's edge, + 4 where it runs the other way; a collapsed edge: 8 + the owner's corner
+    int cornerPatch[4];
+    int cornerMap[4];  // the owner's corner
+};
+
 // The v-basis of one grid column of the compute evaluator, tabulated once per surface: the
 // degree + 1 non-zero basis functions of the column's span, their first derivatives, the span.
 struct GpuBasisColumn {
@@ -53,12 +65,20 @@ struct GpuVertex {
     vec4 normal;
 };
 
+// A vertex captured from the tessellation evaluation stage (parity and seam tests): what it
+// produced, and where: tessellation coordinates and patch index.
+struct GpuCapturedVertex {
+    vec4 position;
+    vec4 normal;
+    vec4 coordinates;  // gl_TessCoord.x, .y, the patch (as float), unused
+};
+
 // Per-frame parameters of the surface renderer (a uniform buffer).
 struct GpuFrame {
     mat4 viewProjection;
     vec4 eye;             // camera position (w unused)
     vec4 viewport;        // width, height in pixels; target edge length in pixels (adaptive); max level
-    vec4 tessellation;    // fixed level (0: adaptive), capture level (0: no capture), unused, unused
+    vec4 tessellation;    // fixed level (0: adaptive), capturing (1) or not (0), unused, unused
     vec4 lightDirection;  // towards the light, world space; w: ambient
     vec4 lightColour;     // rgb; w: diffuse
     vec4 surfaceColour;   // linear rgb; w: specular

@@ -1,5 +1,6 @@
 #include "engine/gpu_model.h"
 
+#include "engine/patch_seams.h"
 #include "engine/vk/check.h"
 
 namespace mf {
@@ -134,6 +135,9 @@ Result<std::unique_ptr<GpuModel>> GpuModel::create(Context& context, std::span<c
     m->controlBuffer_.upload(0, std::as_bytes(std::span(controls)));
     m->knotBuffer_.upload(0, std::as_bytes(std::span(knots)));
     m->patchBuffer_.upload(0, std::as_bytes(std::span(m->patches_)));
+    m->seams_ = findPatchSeams(surfaces, m->patches_);
+    m->seamBuffer_ = Buffer(context, m->seams_.size() * sizeof(gpu::GpuPatchSeams), storage, MemoryUse::GpuOnly);
+    m->seamBuffer_.upload(0, std::as_bytes(std::span(m->seams_)));
 
     const VkDevice device = context.device();
     m->setLayout_ = createStorageSetLayout(device, kBindings,
@@ -141,7 +145,8 @@ Result<std::unique_ptr<GpuModel>> GpuModel::create(Context& context, std::span<c
                                                VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT);
     const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindings};
     m->descriptors_ = allocateDescriptorSet(device, m->setLayout_.get(), std::span(&poolSize, 1));
-    const Buffer* buffers[kBindings] = {&m->surfaceBuffer_, &m->controlBuffer_, &m->knotBuffer_, &m->patchBuffer_};
+    const Buffer* buffers[kBindings] = {&m->surfaceBuffer_, &m->controlBuffer_, &m->knotBuffer_, &m->patchBuffer_,
+                                       &m->seamBuffer_};
     writeStorageSet(device, m->descriptors_.set, buffers);
     return m;
 }

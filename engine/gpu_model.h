@@ -1,9 +1,10 @@
 #pragma once
 // The surfaces on the GPU: one table of surfaces, their homogeneous control points (as float)
-// and knots, and the patch table (one entry per non-empty knot span), in storage buffers that
-// every GPU evaluator binds as descriptor set 0:
+// and knots, the patch table (one entry per non-empty knot span) and which patch evaluates the
+// vertices on seams between surfaces (engine/patch_seams.h), in storage buffers that every GPU
+// evaluator binds as descriptor set 0:
 //   binding 0 GpuSurface[]   binding 1 vec4 control points[]   binding 2 float knots[]
-//   binding 3 GpuPatch[]
+//   binding 3 GpuPatch[]     binding 4 GpuPatchSeams[]
 // An edit uploads only the changed range of control points.
 
 #include "core/nurbs/surface.h"
@@ -24,7 +25,7 @@ struct OwnedDescriptorSet {
 
 class GpuModel {
 public:
-    static constexpr uint32_t kBindings = 4;
+    static constexpr uint32_t kBindings = 5;
 
     // Refuses invalid surfaces and degrees above 3, naming the surface.
     static Result<std::unique_ptr<GpuModel>> create(Context& context, std::span<const Surface<double>> surfaces);
@@ -44,6 +45,7 @@ public:
     int patchCount() const { return static_cast<int>(patches_.size()); }
     const gpu::GpuSurface& surface(int index) const { return surfaces_[static_cast<size_t>(index)]; }
     const std::vector<gpu::GpuPatch>& patches() const { return patches_; }
+    const std::vector<gpu::GpuPatchSeams>& seams() const { return seams_; }
 
     VkDescriptorSetLayout setLayout() const { return setLayout_.get(); }
     VkDescriptorSet descriptorSet() const { return descriptors_.set; }
@@ -56,7 +58,8 @@ private:
     Context& context_;
     std::vector<gpu::GpuSurface> surfaces_;
     std::vector<gpu::GpuPatch> patches_;
-    Buffer surfaceBuffer_, baseBuffer_, controlBuffer_, knotBuffer_, patchBuffer_;
+    std::vector<gpu::GpuPatchSeams> seams_;
+    Buffer surfaceBuffer_, baseBuffer_, controlBuffer_, knotBuffer_, patchBuffer_, seamBuffer_;
     int controlPointCount_ = 0;
     vk::UniqueDescriptorSetLayout setLayout_;
     OwnedDescriptorSet descriptors_;

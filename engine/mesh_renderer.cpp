@@ -59,7 +59,7 @@ Result<std::unique_ptr<MeshRenderer>> MeshRenderer::create(Context& context, con
 }
 
 void MeshRenderer::update(const FrameSettings& settings, int slot) {
-    frames_->write(slot, makeGpuFrame(settings, 0, 0, 0));
+    frames_->write(slot, makeGpuFrame(settings, 0, 0, false));
 }
 
 void MeshRenderer::record(VkCommandBuffer cmd, int slot) const {

@@ -5,7 +5,10 @@
 
 #include <glm/geometric.hpp>
 
+#include <cmath>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 
 #include "shaders/surface_capture_tese.h"
 #include "shaders/surface_frag.h"
@@ -18,6 +21,7 @@ namespace {
 
 constexpr int kMaxVerticesPerDraw = 65535;  // lavapipe: more in one draw renders wrongly
 constexpr int kMaxLevel = 64;
+constexpr VkDeviceSize kCaptureHeader = 16;  // the capture's counter, padded to a vec4
 
 }  // namespace
 
@@ -66,15 +70,21 @@ void SurfaceRenderer::update(const FrameSettings& s, int slot) {
     const int maxLevel = fixedLevel > 0 ? fixedLevel : std::clamp(t.maxLevel, 1, kMaxLevel);
     patchesPerDraw_ = std::max(1, kMaxVerticesPerDraw / ((maxLevel + 1) * (maxLevel + 1)));
     if (capture_) {
-        captureLevel_ = fixedLevel;
-        const VkDeviceSize size = static_cast<VkDeviceSize>(model_.patchCount()) * (fixedLevel + 1) * (fixedLevel + 1) *
-                                  sizeof(gpu::GpuVertex);
-        if (fixedLevel > 0 && captureBuffer_.size() != size) {
+        // Room for every vertex of every patch at the highest level, within the device's limit
+        // (capturedRecords reports an overflow); the counter starts at 0.
+        const VkDeviceSize size = std::min<VkDeviceSize>(
+            kCaptureHeader + static_cast<VkDeviceSize>(model_.patchCount()) * (maxLevel + 1) * (maxLevel + 1) *
+                                 sizeof(gpu::GpuCapturedVertex),
+            context_.properties().limits.maxStorageBufferRange);
+        if (captureBuffer_.size() != size) {
             captureBuffer_ = Buffer(context_, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Readback);
             frames_->bindStorage(captureBuffer_);
         }
+        const uint32_t zero[4] = {0, 0, 0, 0};
+        captureBuffer_.upload(0, std::as_bytes(std::span(zero)));
+        captureLevel_ = fixedLevel;
     }
-    frames_->write(slot, makeGpuFrame(s, fixedLevel, maxLevel, capture_ ? fixedLevel : 0));
+    frames_->write(slot, makeGpuFrame(s, fixedLevel, maxLevel, capture_));
 }
 
 void SurfaceRenderer::record(VkCommandBuffer cmd, int slot) const {
@@ -95,9 +105,25 @@ void SurfaceRenderer::record(VkCommandBuffer cmd, int slot) const {
     }
 }
 
+std::vector<gpu::GpuCapturedVertex> SurfaceRenderer::capturedRecords() const {
+    uint32_t count = 0;
+    captureBuffer_.download(0, std::as_writable_bytes(std::span(&count, 1)));
+    const size_t capacity = (captureBuffer_.size() - kCaptureHeader) / sizeof(gpu::GpuCapturedVertex);
+    if (count > capacity) throw std::runtime_error("the vertex capture overflowed its buffer (" + std::to_string(count) +
+                                 " vertices, room for " + std::to_string(capacity) + ")");
+    std::vector<gpu::GpuCapturedVertex> out(count);
+    captureBuffer_.download(kCaptureHeader, std::as_writable_bytes(std::span(out)));
+    return out;
+}
+
 std::vector<gpu::GpuVertex> SurfaceRenderer::capturedVertices() const {
-    std::vector<gpu::GpuVertex> out(captureBuffer_.size() / sizeof(gpu::GpuVertex));
-    captureBuffer_.download(0, std::as_writable_bytes(std::span(out)));
+    const int n = captureLevel_ + 1;
+    std::vector<gpu::GpuVertex> out(static_cast<size_t>(model_.patchCount()) * n * n);
+    for (const gpu::GpuCapturedVertex& v : capturedRecords()) {
+        const auto i = static_cast<size_t>(std::lround(v.coordinates.x * captureLevel_)),
+                   j = static_cast<size_t>(std::lround(v.coordinates.y * captureLevel_));
+        out[static_cast<size_t>(v.coordinates.z) * n * n + i * n + j] = {v.position, v.normal};
+    }
     return out;
 }
 

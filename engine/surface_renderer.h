@@ -3,8 +3,8 @@
 // (shaders/surface.vert, .tesc, .tese, .frag), fixed or adaptive (screen-space edge length)
 // levels, Blinn-Phong lighting, optional wireframe in the fragment shader. Draws are split so that
 // none produces more than 65,535 evaluation-shader vertices, beyond which lavapipe renders wrongly
-// and far slower. With capture on, the evaluation stage also writes its vertices to a buffer
-// (fixed level only), for parity tests.
+// and far slower. With capture on, the evaluation stage also appends its vertices to a buffer,
+// for parity and seam tests.
 
 #include "engine/camera.h"
 #include "engine/frame_uniforms.h"
@@ -28,7 +28,9 @@ public:
     // Records the draws inside the render pass, reading slot `slot`'s uniforms.
     void record(VkCommandBuffer cmd, int slot = 0) const;
 
-    // Vertices captured by the last frame (capture on, fixed level L): (L+1)^2 per patch.
+    // Vertices captured by the last frame (capture on), in the order the GPU wrote them.
+    std::vector<gpu::GpuCapturedVertex> capturedRecords() const;
+    // The same at a fixed level L, in order: (L+1)^2 per patch, (i, j) at index i (L+1) + j.
     std::vector<gpu::GpuVertex> capturedVertices() const;
     int patchesPerDraw() const { return patchesPerDraw_; }
 

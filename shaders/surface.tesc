@@ -1,8 +1,9 @@
 #version 450
 // Tessellation levels of one patch (a knot span). An edge's level depends only on that edge: in
 // adaptive mode, on the screen-space length of the polyline through its two corners and its
-// midpoint, evaluated by parameter (the span found from it, mfFindSpanFrom), so the two patches
-// sharing an edge compute the same level from the same arithmetic and meet without cracks.
+// midpoint, evaluated by parameter (the span found from it, mfFindSpanFrom) and, on an edge
+// shared with another surface, by the edge's owner (GpuPatchSeams), so the two patches sharing an
+// edge compute the same level from the same arithmetic and meet without cracks.
 #extension GL_GOOGLE_include_directive : require
 #include "engine/gpu_layout.h"
 #include "shaders/surface_eval.glsl"
@@ -54,22 +55,21 @@ void main() {
     if (fixedLevel > 0.0) {
         outer = vec4(fixedLevel);
     } else {
-        float u0 = knotValues[s.knotUOffset + p.spanU], u1 = knotValues[s.knotUOffset + p.spanU + 1];
-        float v0 = knotValues[s.knotVOffset + p.spanV], v1 = knotValues[s.knotVOffset + p.spanV + 1];
-        float um = 0.5 * (u0 + u1), vm = 0.5 * (v0 + v1);
-        // The four corners and four edge midpoints, evaluated in one loop (one copy of the
-        // evaluator in the compiled shader): 0 (u0,v0) 1 (u0,v1) 2 (u1,v0) 3 (u1,v1), midpoints of
-        // the edges u = u0, v = v0, u = u1, v = v1.
-        vec2 uv[8] = vec2[8](vec2(u0, v0), vec2(u0, v1), vec2(u1, v0), vec2(u1, v1), vec2(u0, vm), vec2(um, v0),
-                             vec2(u1, vm), vec2(um, v1));
-        vec3 screen[8];
-        for (int k = 0; k < 8; ++k) screen[k] = toScreen(s, p, uv[k]);
-        // Quad domain edges: outer[0] is u = 0, [1] v = 0, [2] u = 1, [3] v = 1 (gl_TessCoord),
-        // each as (corner, midpoint, corner).
-        const ivec3 edges[4] = ivec3[4](ivec3(0, 4, 1), ivec3(0, 5, 2), ivec3(2, 6, 3), ivec3(1, 7, 3));
+        // Each edge as (corner, midpoint, corner), evaluated by the patch that owns it (an edge
+        // shared with another surface: its owner's, GpuPatchSeams), in one loop (one copy of the
+        // evaluator in the compiled shader).
+        vec3 screen[12];
+        for (int k = 0; k < 12; ++k) {
+            int e = k / 3, map = seams[patchIndex[0]].edgeMap[e];
+            int owner = map < 8 ? seams[patchIndex[0]].edgePatch[e] : -1;  // a collapsed edge's own length: 0
+            GpuPatch q = patches[owner >= 0 ? owner : patchIndex[0]];
+            int edge = owner >= 0 ? map & 3 : e;
+            GpuSurface qs = surfaces[q.surface];
+            screen[k] = toScreen(qs, q, patchParameters(qs, q, edgeCoordinates(edge, 0.5 * float(k % 3))));
+        }
         float maxLevel = frame.viewport.w;
         for (int e = 0; e < 4; ++e) {
-            vec3 a = screen[edges[e].x], m = screen[edges[e].y], b = screen[edges[e].z];
+            vec3 a = screen[3 * e], m = screen[3 * e + 1], b = screen[3 * e + 2];
             bool behind = a.z <= 0.0 || m.z <= 0.0 || b.z <= 0.0;
             float pixels = length(m.xy - a.xy) + length(b.xy - m.xy);
             outer[e] = behind ? maxLevel : clamp(ceil(pixels / frame.viewport.z), 1.0, maxLevel);

@@ -2,9 +2,10 @@
 // Evaluates the rational surface at the tessellated parameters of one patch with analytic
 // normals (shaders/surface_eval.glsl, the shared basis source). Parameters come from the
 // patch's knot interval; the span is found from the parameter (mfFindSpanFrom), so a vertex on an
-// edge shared by two patches is computed identically by both. With -DMF_CAPTURE, every vertex is also
-// written to a storage buffer (fixed level L: index patch * (L+1)^2 + i * (L+1) + j) for the
-// GPU/CPU parity tests.
+// edge shared by two patches of a surface is computed identically by both; a vertex on a seam
+// with another surface takes its position from the seam's owner (GpuPatchSeams), so both
+// surfaces hold the same bits there. With -DMF_CAPTURE, every vertex is also appended to a
+// storage buffer with its coordinates and patch, for the parity and seam tests.
 #extension GL_GOOGLE_include_directive : require
 #include "engine/gpu_layout.h"
 #include "shaders/surface_eval.glsl"
@@ -19,28 +20,63 @@ layout(location = 2) out vec2 gridCoord;  // tessellation grid coordinates, for 
 layout(location = 3) flat out int surfaceIndex;
 
 #ifdef MF_CAPTURE
-layout(std430, set = 1, binding = 1) writeonly buffer Capture { GpuVertex captured[]; };
+layout(std430, set = 1, binding = 1) buffer Capture {
+    uint capturedCount;  // may pass the capacity: the host then knows records were lost
+    uint capturePadding[3];
+    GpuCapturedVertex captured[];
+};
 #endif
 
+// The patch and tessellation coordinates whose evaluation gives this vertex's position: its own,
+// or on an edge or corner shared with another surface, the owner's (GpuPatchSeams).
+void positionSource(int patchIndex, vec2 t, out int source, out vec2 sourceT) {
+    source = patchIndex;
+    sourceT = t;
+    bool uEdge = t.x == 0.0 || t.x == 1.0, vEdge = t.y == 0.0 || t.y == 1.0;
+    if (uEdge && vEdge) {
+        int c = 2 * int(t.x) + int(t.y);
+        if (seams[patchIndex].cornerPatch[c] >= 0) {
+            source = seams[patchIndex].cornerPatch[c];
+            sourceT = vec2(float(seams[patchIndex].cornerMap[c] >> 1), float(seams[patchIndex].cornerMap[c] & 1));
+        }
+    } else if (uEdge || vEdge) {
+        int e = uEdge ? (t.x == 0.0 ? 0 : 2) : (t.y == 0.0 ? 1 : 3);
+        int map = seams[patchIndex].edgeMap[e];
+        if (seams[patchIndex].edgePatch[e] >= 0) {
+            float c = uEdge ? t.y : t.x;
+            source = seams[patchIndex].edgePatch[e];
+            sourceT = map >= 8 ? vec2(float((map - 8) >> 1), float(map & 1))  // a collapsed edge: a corner
+                               : edgeCoordinates(map & 3, map >= 4 ? 1.0 - c : c);
+        }
+    }
+}
+
 void main() {
-    GpuPatch p = patches[tessPatch];
-    GpuSurface s = surfaces[p.surface];
-    float u0 = knotValues[s.knotUOffset + p.spanU], u1 = knotValues[s.knotUOffset + p.spanU + 1];
-    float v0 = knotValues[s.knotVOffset + p.spanV], v1 = knotValues[s.knotVOffset + p.spanV + 1];
     vec2 t = gl_TessCoord.xy;
-    float u = t.x == 1.0 ? u1 : mix(u0, u1, t.x);
-    float v = t.y == 1.0 ? v1 : mix(v0, v1, t.y);
+    int source;
+    vec2 sourceT;
+    positionSource(tessPatch, t, source, sourceT);
+    // One evaluation, or on a seam two: the owner's for the position, this patch's for the normal
+    // (a crease keeps each side's shading).
     vec3 position, normal;
-    evaluateInSpan(s, mfFindSpanFrom(s.rows - 1, p.spanU, u, s.knotUOffset),
-                   mfFindSpanFrom(s.cols - 1, p.spanV, v, s.knotVOffset), u, v, position, normal);
+    int evaluations = source == tessPatch ? 1 : 2;
+    for (int k = 0; k < evaluations; ++k) {
+        GpuPatch p = patches[k == 0 ? source : tessPatch];
+        GpuSurface s = surfaces[p.surface];
+        vec2 uv = patchParameters(s, p, k == 0 ? sourceT : t);
+        vec3 kPosition;
+        evaluateInSpan(s, mfFindSpanFrom(s.rows - 1, p.spanU, uv.x, s.knotUOffset),
+                       mfFindSpanFrom(s.cols - 1, p.spanV, uv.y, s.knotVOffset), uv.x, uv.y, kPosition, normal);
+        if (k == 0) position = kPosition;
+    }
     worldPosition = position;
     worldNormal = normal;
     gridCoord = t * tessLevels;
-    surfaceIndex = p.surface;
+    surfaceIndex = patches[tessPatch].surface;
     gl_Position = frame.viewProjection * vec4(position, 1.0);
 #ifdef MF_CAPTURE
-    int level = int(frame.tessellation.y);
-    ivec2 ij = ivec2(round(t * float(level)));
-    captured[tessPatch * (level + 1) * (level + 1) + ij.x * (level + 1) + ij.y] = GpuVertex(vec4(position, 1.0), vec4(normal, 0.0));
+    uint slot = atomicAdd(capturedCount, 1u);
+    if (slot < uint(captured.length()))
+        captured[slot] = GpuCapturedVertex(vec4(position, 1.0), vec4(normal, 0.0), vec4(t, float(tessPatch), 0.0));
 #endif
 }

@@ -6,6 +6,7 @@ layout(std430, set = 0, binding = 0) readonly buffer Surfaces { GpuSurface surfa
 layout(std430, set = 0, binding = 1) readonly buffer ControlPoints { vec4 controlPoints[]; };
 layout(std430, set = 0, binding = 2) readonly buffer Knots { float knotValues[]; };
 layout(std430, set = 0, binding = 3) readonly buffer Patches { GpuPatch patches[]; };
+layout(std430, set = 0, binding = 4) readonly buffer Seams { GpuPatchSeams seams[]; };
 
 // Whether evaluation applies the degenerate-normal rule (for surfaces flagged
 // kSurfaceMayDegenerate). The engine builds each pipeline twice, and uses the one without the
@@ -126,4 +127,16 @@ void evaluateSurface(GpuSurface s, float u, float v, out vec3 position, out vec3
     int spanU = mfFindSpan(s.rows - 1, s.degreeU, u, s.knotUOffset);
     int spanV = mfFindSpan(s.cols - 1, s.degreeV, v, s.knotVOffset);
     evaluateInSpan(s, spanU, spanV, u, v, position, normal);
+}
+
+// The parameters of tessellation coordinates t of a patch, exact at the span's knots.
+vec2 patchParameters(GpuSurface s, GpuPatch p, vec2 t) {
+    float u0 = knotValues[s.knotUOffset + p.spanU], u1 = knotValues[s.knotUOffset + p.spanU + 1];
+    float v0 = knotValues[s.knotVOffset + p.spanV], v1 = knotValues[s.knotVOffset + p.spanV + 1];
+    return vec2(t.x == 1.0 ? u1 : mix(u0, u1, t.x), t.y == 1.0 ? v1 : mix(v0, v1, t.y));
+}
+
+// Tessellation coordinates of the point at c along a patch's edge (u = 0, v = 0, u = 1, v = 1).
+vec2 edgeCoordinates(int edge, float c) {
+    return edge == 0 ? vec2(0.0, c) : edge == 1 ? vec2(c, 0.0) : edge == 2 ? vec2(1.0, c) : vec2(c, 1.0);
 }

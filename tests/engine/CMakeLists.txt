@@ -14,10 +14,12 @@ add_executable(engine_tests
   test_memory.cpp
   test_morph_blender.cpp
   test_offscreen_target.cpp
+  test_seams.cpp
   test_surface_renderer.cpp
 )
 target_include_directories(engine_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(engine_tests PRIVATE mimicface_engine Catch2::Catch2WithMain)
+target_compile_definitions(engine_tests PRIVATE MIMICFACE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 catch_discover_tests(engine_tests PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
 
 # Expression playback on the GPU (issue 7): the headless player, GPU/CPU parity of expressed faces.

@@ -68,4 +68,40 @@ Parity compareWithReference(const std::vector<Surface<double>>& surfaces, const 
     return parity;
 }
 
+SeamCheck checkSeams(const std::vector<Surface<double>>& surfaces, const std::vector<SurfaceSample>& samples,
+                     std::span<const gpu::GpuVertex> vertices) {
+    REQUIRE(vertices.size() == samples.size());
+    struct Boundary {
+        size_t index;
+        Vec3<double> point;
+    };
+    std::vector<Boundary> boundary;
+    Vec3<double> lo(1e300), hi(-1e300);
+    for (size_t k = 0; k < samples.size(); ++k) {
+        const SurfaceSample& x = samples[k];
+        const Surface<double>& s = surfaces[static_cast<size_t>(x.surface)];
+        if (x.u != s.uStart() && x.u != s.uEnd() && x.v != s.vStart() && x.v != s.vEnd()) continue;
+        boundary.push_back({k, surfacePoint(s, x.u, x.v)});
+        lo = glm::min(lo, boundary.back().point);
+        hi = glm::max(hi, boundary.back().point);
+    }
+    const double tolerance = 1e-9 * glm::length(hi - lo);
+    std::sort(boundary.begin(), boundary.end(), [](const Boundary& a, const Boundary& b) { return a.point.x < b.point.x; });
+    SeamCheck check;
+    for (size_t a = 0; a < boundary.size(); ++a)
+        for (size_t b = a + 1; b < boundary.size() && boundary[b].point.x - boundary[a].point.x <= tolerance; ++b) {
+            const size_t i = boundary[a].index, j = boundary[b].index;
+            if (samples[i].surface == samples[j].surface || glm::length(boundary[a].point - boundary[b].point) > tolerance)
+                continue;
+            ++check.pairs;
+            const glm::vec4 &p = vertices[i].position, &q = vertices[j].position;
+            if (p.x != q.x || p.y != q.y || p.z != q.z) {
+                ++check.differing;
+                if (check.firstDiffering.size() < 4) check.firstDiffering.push_back({i, j});
+                check.largestGap = std::max(check.largestGap, double(glm::length(glm::vec3(p) - glm::vec3(q))));
+            }
+        }
+    return check;
+}
+
 }  // namespace mf::test

@@ -24,6 +24,18 @@ struct Parity {
 Parity compareWithReference(const std::vector<Surface<double>>& surfaces, const std::vector<SurfaceSample>& samples,
                             std::span<const gpu::GpuVertex> vertices);
 
+// The seams between surfaces in GPU output: the pairs of vertices of different surfaces that lie
+// on their surfaces' boundaries at the same point (the CPU double reference puts them within
+// 1e-9 of the model's diagonal), and how many of those pairs differ in any bit of the position.
+struct SeamCheck {
+    int pairs = 0;
+    int differing = 0;
+    double largestGap = 0;  // between the positions of a differing pair
+    std::vector<std::pair<size_t, size_t>> firstDiffering;  // up to 4 of them
+};
+SeamCheck checkSeams(const std::vector<Surface<double>>& surfaces, const std::vector<SurfaceSample>& samples,
+                     std::span<const gpu::GpuVertex> vertices);
+
 // The parameter i of count spread uniformly over [start, end], exact at the end.
 double gridParameter(double start, double end, int i, int count);
 

@@ -1,5 +1,4 @@
-#include "engine/offscreen_target.h"
-#include "engine/surface_renderer.h"
+#include "tests/engine/capture_rig.h"
 #include "tests/engine/gpu_test_context.h"
 #include "tests/engine/parity.h"
 #include "tests/engine/sheet_model.h"
@@ -10,58 +9,11 @@
 
 using namespace mf;
 
-namespace {
-
-// A capturing renderer on a small offscreen target.
-struct CaptureRig {
-    CaptureRig(Context& context, const std::vector<Surface<double>>& surfaces) : context(context) {
-        auto m = GpuModel::create(context, surfaces);
-        REQUIRE(m.ok());
-        model = std::move(*m);
-        auto t = OffscreenTarget::create(context, 320, 240, 1);
-        REQUIRE(t.ok());
-        target = std::move(*t);
-        auto r = SurfaceRenderer::create(context, *model, target->renderPass(), target->samples(), true);
-        REQUIRE(r.ok());
-        renderer = std::move(*r);
-    }
-
-    // Renders at a fixed level; returns the captured vertices, (level + 1)^2 per patch.
-    std::vector<gpu::GpuVertex> capture(int level) {
-        FrameSettings frame;
-        frame.camera = frameBox(glm::vec3(-1, -1, -1), glm::vec3(20, 10, 1), View::Front, 320.0f / 240.0f);
-        frame.viewport = target->extent();
-        frame.tessellation.fixedLevel = level;
-        renderer->update(frame);
-        const float clear[4] = {0, 0, 0, 1};
-        context.runOnce([&](VkCommandBuffer cmd) {
-            GpuModel::recordUploadBarrier(cmd, VK_PIPELINE_STAGE_TESSELLATION_CONTROL_SHADER_BIT |
-                                                   VK_PIPELINE_STAGE_TESSELLATION_EVALUATION_SHADER_BIT);
-            target->begin(cmd, clear);
-            renderer->record(cmd);
-            target->endAndCopy(cmd);
-            // The evaluation stage's storage writes, before the host reads them.
-            VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-            barrier.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-            barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-            vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TESSELLATION_EVALUATION_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT,
-                                 0, 1, &barrier, 0, nullptr, 0, nullptr);
-        });
-        return renderer->capturedVertices();
-    }
-
-    Context& context;
-    std::unique_ptr<GpuModel> model;
-    std::unique_ptr<OffscreenTarget> target;
-    std::unique_ptr<SurfaceRenderer> renderer;
-};
-
-}  // namespace
 
 TEST_CASE("the evaluation stage matches the CPU double reference", "[engine][surface-renderer]") {
     auto context = test::gpuTestContext();
     const auto surfaces = test::sheetModel();
-    CaptureRig rig(*context, surfaces);
+    test::CaptureRig rig(*context, surfaces);
     for (int level : {1, 8, 17}) {
         const auto vertices = rig.capture(level);
         const auto& patches = rig.model->patches();
@@ -89,7 +41,7 @@ TEST_CASE("patches sharing an edge produce bitwise identical vertices along it",
     auto context = test::gpuTestContext();
     const auto surfaces = test::sheetModel();
     const int level = 12, n = level + 1;
-    CaptureRig rig(*context, surfaces);
+    test::CaptureRig rig(*context, surfaces);
     const auto vertices = rig.capture(level);
     const auto& patches = rig.model->patches();
     auto vertex = [&](size_t patch, int i, int j) -> const gpu::GpuVertex& {
