@@ -3,6 +3,7 @@ add_library(mimicface_engine STATIC
   buffer.cpp
   camera.cpp
   compute_evaluator.cpp
+  compute_grid.cpp
   context.cpp
   device_selection.cpp
   frame_uniforms.cpp

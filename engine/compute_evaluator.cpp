@@ -5,34 +5,59 @@
 #include <cstdint>
 
 #include "shaders/evaluate_grid_comp.h"
+#include "shaders/seam_copy_comp.h"
 #include "shaders/tabulate_columns_comp.h"
 
 namespace mf {
 namespace {
 
-constexpr uint32_t kTabulateGroup = 64;  // local_size_x of tabulate_columns.comp
+constexpr uint32_t kGroup = 64;  // local_size_x of tabulate_columns.comp and seam_copy.comp
+constexpr uint32_t kOutputBindings = 4;
 
 struct PushConstants {  // shaders/grid.glsl's
-    int gridU;
-    int gridV;
     int surface;
+    int gridU, gridV;
+    int firstVertex;
+    int firstU, firstV;
 };
+
+// Surface s's push constants; firstParameter: where its samples start in the parameter table.
+PushConstants pushConstants(const ComputeGrid& grid, int s, int firstParameter) {
+    const SurfaceGrid& g = grid.surfaces[static_cast<size_t>(s)];
+    const int gridU = static_cast<int>(g.u.size()), gridV = static_cast<int>(g.v.size());
+    return {s, gridU, gridV, g.firstVertex, firstParameter, firstParameter + gridU};
+}
+
+uint32_t groups(size_t count) { return static_cast<uint32_t>((count + kGroup - 1) / kGroup); }
 
 }  // namespace
 
-Result<std::unique_ptr<ComputeEvaluator>> ComputeEvaluator::create(Context& context, const GpuModel& model, int gridU,
-                                                                   int gridV) {
-    if (gridU < 2 || gridV < 2 || gridU > 4096 || gridV > 4096)
-        return Error{"grid " + std::to_string(gridU) + " x " + std::to_string(gridV) + " is outside 2..4096 per side"};
+Result<std::unique_ptr<ComputeEvaluator>> ComputeEvaluator::create(Context& context, const GpuModel& model, int grid) {
+    if (grid < 2 || grid > 1024) return Error{"grid " + std::to_string(grid) + " is outside 2..1024"};
     std::unique_ptr<ComputeEvaluator> e(new ComputeEvaluator(context, model));
-    e->gridU_ = gridU;
-    e->gridV_ = gridV;
-    const VkDevice device = context.device();
+    e->grid_ = planComputeGrid(model.createdSurfaces(), model.patches(), model.seams(), grid);
+    std::vector<float> parameters;
+    for (const SurfaceGrid& g : e->grid_.surfaces) {
+        parameters.insert(parameters.end(), g.u.begin(), g.u.end());
+        parameters.insert(parameters.end(), g.v.begin(), g.v.end());
+    }
+    e->firstParameters_.clear();
+    for (size_t s = 0, first = 0; s < e->grid_.surfaces.size(); ++s) {
+        e->firstParameters_.push_back(static_cast<int>(first));
+        first += e->grid_.surfaces[s].u.size() + e->grid_.surfaces[s].v.size();
+    }
+    const auto& copies = e->grid_.seamCopies;
+    constexpr VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     e->vertices_ = Buffer(context, static_cast<VkDeviceSize>(e->vertexCount()) * sizeof(gpu::GpuVertex),
-                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, MemoryUse::GpuOnly);
-    e->columns_ = Buffer(context, static_cast<VkDeviceSize>(model.surfaceCount()) * gridV * sizeof(gpu::GpuBasisColumn),
-                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::GpuOnly);
-    e->outputLayout_ = createStorageSetLayout(device, 2, VK_SHADER_STAGE_COMPUTE_BIT);
+                          storage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, MemoryUse::GpuOnly);
+    // Columns are indexed like the parameter table (only the v entries are written).
+    e->columns_ = Buffer(context, parameters.size() * sizeof(gpu::GpuBasisColumn), storage, MemoryUse::GpuOnly);
+    e->parameters_ = Buffer(context, parameters.size() * sizeof(float), storage, MemoryUse::GpuOnly);
+    e->parameters_.upload(0, std::as_bytes(std::span(parameters)));
+    e->copies_ = Buffer(context, std::max<size_t>(copies.size(), 1) * sizeof(copies[0]), storage, MemoryUse::GpuOnly);
+    if (!copies.empty()) e->copies_.upload(0, std::as_bytes(std::span(copies)));
+    const VkDevice device = context.device();
+    e->outputLayout_ = createStorageSetLayout(device, kOutputBindings, VK_SHADER_STAGE_COMPUTE_BIT);
 
     const VkDescriptorSetLayout layouts[2] = {model.setLayout(), e->outputLayout_.get()};
     const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(PushConstants)};
@@ -56,11 +81,12 @@ Result<std::unique_ptr<ComputeEvaluator>> ComputeEvaluator::create(Context& cont
     };
     e->pipelines_[0] = pipeline(evaluate_grid_comp, false);
     e->pipelines_[1] = pipeline(evaluate_grid_comp, true);
+    e->seamCopy_ = pipeline(seam_copy_comp, false);
     const vk::UniquePipeline tabulate = pipeline(tabulate_columns_comp, false);
 
-    const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2};
+    const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kOutputBindings};
     e->output_ = allocateDescriptorSet(device, layouts[1], std::span(&poolSize, 1));
-    const Buffer* output[2] = {&e->vertices_, &e->columns_};
+    const Buffer* output[kOutputBindings] = {&e->vertices_, &e->columns_, &e->parameters_, &e->copies_};
     writeStorageSet(device, e->output_.set, output);
 
     // The grid columns' v-bases depend on the knots and the grid only, which never change: one
@@ -71,9 +97,9 @@ Result<std::unique_ptr<ComputeEvaluator>> ComputeEvaluator::create(Context& cont
         const VkDescriptorSet sets[2] = {model.descriptorSet(), e->output_.set};
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout, 0, 2, sets, 0, nullptr);
         for (int s = 0; s < model.surfaceCount(); ++s) {
-            const PushConstants push{gridU, gridV, s};
+            const PushConstants push = pushConstants(e->grid_, s, e->firstParameters_[static_cast<size_t>(s)]);
             vkCmdPushConstants(cmd, pipelineLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
-            vkCmdDispatch(cmd, (static_cast<uint32_t>(gridV) + kTabulateGroup - 1) / kTabulateGroup, 1, 1);
+            vkCmdDispatch(cmd, groups(static_cast<size_t>(push.gridV)), 1, 1);
         }
     });
     return e;
@@ -90,9 +116,21 @@ void ComputeEvaluator::record(VkCommandBuffer cmd, std::span<const char> only) c
         const int rule = needsDegenerateRule(model_.surface(s)) ? 1 : 0;
         if (rule != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines_[rule].get());
         bound = rule;
-        const PushConstants push{gridU_, gridV_, s};
+        const PushConstants push = pushConstants(grid_, s, firstParameters_[static_cast<size_t>(s)]);
         vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
-        vkCmdDispatch(cmd, static_cast<uint32_t>(gridU_), 1, 1);
+        vkCmdDispatch(cmd, static_cast<uint32_t>(push.gridU), 1, 1);
+    }
+    // Then the seams: every copy, whichever surfaces were evaluated (a few thousand vertices).
+    if (!grid_.seamCopies.empty()) {
+        VkMemoryBarrier evaluated{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+        evaluated.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+        evaluated.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
+        vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1,
+                             &evaluated, 0, nullptr, 0, nullptr);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, seamCopy_.get());
+        const int count = static_cast<int>(grid_.seamCopies.size());
+        vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof count, &count);
+        vkCmdDispatch(cmd, groups(grid_.seamCopies.size()), 1, 1);
     }
     VkMemoryBarrier after{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
     after.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;

@@ -1,18 +1,19 @@
 #pragma once
-// The GPU compute evaluator: evaluates every surface of a GpuModel on a gridU x gridV parameter grid
-// (uniform over each surface's domain) into a vertex buffer of positions and unit normals; vertex
-// (i, j) of surface s is s * gridU * gridV + i * gridV + j. The grid columns' v-bases are
-// tabulated once at creation (shaders/tabulate_columns.comp); each evaluation then runs one
-// workgroup per grid row (shaders/evaluate_grid.comp).
+// The GPU compute evaluator: evaluates every surface of a GpuModel on its parameter grid (about
+// grid x grid samples per surface, even in arc length over the model and laid per knot span so
+// that neighbouring surfaces share their samples along seams: engine/compute_grid.h) into a vertex buffer of positions and unit normals. The grid
+// columns' v-bases are tabulated once at creation (shaders/tabulate_columns.comp); each evaluation
+// then runs one workgroup per grid row (shaders/evaluate_grid.comp), and the vertices on seams
+// take their owner's positions (shaders/seam_copy.comp), so surfaces meet bitwise.
 
+#include "engine/compute_grid.h"
 #include "engine/gpu_model.h"
 
 namespace mf {
 
 class ComputeEvaluator {
 public:
-    static Result<std::unique_ptr<ComputeEvaluator>> create(Context& context, const GpuModel& model, int gridU,
-                                                            int gridV);
+    static Result<std::unique_ptr<ComputeEvaluator>> create(Context& context, const GpuModel& model, int grid);
 
     // Records the dispatch, with barriers: uploads before it, and after it its vertices visible to
     // vertex input, shader reads, transfers and the host.
@@ -23,19 +24,23 @@ public:
 
     const Buffer& vertices() const { return vertices_; }
     std::vector<gpu::GpuVertex> readVertices() const;
-    int gridU() const { return gridU_; }
-    int gridV() const { return gridV_; }
-    int vertexOffset(int surface) const { return surface * gridU_ * gridV_; }
-    int vertexCount() const { return model_.surfaceCount() * gridU_ * gridV_; }
+    // Every surface's samples and first vertex; vertex (i, j) of surface s samples (u[i], v[j]).
+    const ComputeGrid& grid() const { return grid_; }
+    int vertexOffset(int surface) const { return grid_.surfaces[static_cast<size_t>(surface)].firstVertex; }
+    int vertexCount() const { return grid_.vertexCount; }
 
 private:
     ComputeEvaluator(Context& context, const GpuModel& model) : context_(context), model_(model) {}
 
     Context& context_;
     const GpuModel& model_;
-    int gridU_ = 0, gridV_ = 0;
+    ComputeGrid grid_;
+    std::vector<int> firstParameters_;  // per surface, in parameters_
     Buffer vertices_;
-    Buffer columns_;  // GpuBasisColumn per surface and grid column, tabulated at creation
+    Buffer columns_;      // GpuBasisColumn per surface and grid column, tabulated at creation
+    Buffer parameters_;   // every surface's u, then v samples (float)
+    Buffer copies_;       // grid_.seamCopies
+    vk::UniquePipeline seamCopy_;
     vk::UniqueDescriptorSetLayout outputLayout_;
     vk::UniquePipelineLayout pipelineLayout_;
     vk::UniquePipeline pipelines_[2];  // without and with the degenerate-normal rule

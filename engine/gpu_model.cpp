@@ -88,7 +88,7 @@ Result<std::unique_ptr<GpuModel>> GpuModel::create(Context& context, std::span<c
     if (surfaces.empty()) return Error{"no surfaces to put on the GPU"};
     std::unique_ptr<GpuModel> m(new GpuModel(context));
     std::vector<glm::vec4> controls, base;
-    std::vector<float> knots;
+    std::vector<double> knots;
     for (size_t i = 0; i < surfaces.size(); ++i) {
         const Surface<double>& s = surfaces[i];
         if (Status v = validateSurface(s); !v) return Error{"surface " + std::to_string(i) + ": " + v.message()};
@@ -129,12 +129,14 @@ Result<std::unique_ptr<GpuModel>> GpuModel::create(Context& context, std::span<c
     m->baseBuffer_ = Buffer(context, base.size() * sizeof(glm::vec4), storage, MemoryUse::GpuOnly);
     m->controlBuffer_ = Buffer(context, controls.size() * sizeof(glm::vec4), storage, MemoryUse::GpuOnly);
     m->baseBuffer_.upload(0, std::as_bytes(std::span(base)));
-    m->knotBuffer_ = Buffer(context, knots.size() * sizeof(float), storage, MemoryUse::GpuOnly);
+    const std::vector<float> knotValues(knots.begin(), knots.end());
+    m->knotBuffer_ = Buffer(context, knotValues.size() * sizeof(float), storage, MemoryUse::GpuOnly);
     m->patchBuffer_ = Buffer(context, m->patches_.size() * sizeof(gpu::GpuPatch), storage, MemoryUse::GpuOnly);
     m->surfaceBuffer_.upload(0, std::as_bytes(std::span(m->surfaces_)));
     m->controlBuffer_.upload(0, std::as_bytes(std::span(controls)));
-    m->knotBuffer_.upload(0, std::as_bytes(std::span(knots)));
+    m->knotBuffer_.upload(0, std::as_bytes(std::span(knotValues)));
     m->patchBuffer_.upload(0, std::as_bytes(std::span(m->patches_)));
+    m->created_.assign(surfaces.begin(), surfaces.end());
     m->seams_ = findPatchSeams(surfaces, m->patches_);
     m->seamBuffer_ = Buffer(context, m->seams_.size() * sizeof(gpu::GpuPatchSeams), storage, MemoryUse::GpuOnly);
     m->seamBuffer_.upload(0, std::as_bytes(std::span(m->seams_)));

@@ -46,6 +46,9 @@ public:
     const gpu::GpuSurface& surface(int index) const { return surfaces_[static_cast<size_t>(index)]; }
     const std::vector<gpu::GpuPatch>& patches() const { return patches_; }
     const std::vector<gpu::GpuPatchSeams>& seams() const { return seams_; }
+    // The surfaces as created (edits since then reach only the GPU buffers): what seams and
+    // compute grids are planned from.
+    const std::vector<Surface<double>>& createdSurfaces() const { return created_; }
 
     VkDescriptorSetLayout setLayout() const { return setLayout_.get(); }
     VkDescriptorSet descriptorSet() const { return descriptors_.set; }
@@ -59,6 +62,7 @@ private:
     std::vector<gpu::GpuSurface> surfaces_;
     std::vector<gpu::GpuPatch> patches_;
     std::vector<gpu::GpuPatchSeams> seams_;
+    std::vector<Surface<double>> created_;
     Buffer surfaceBuffer_, baseBuffer_, controlBuffer_, knotBuffer_, patchBuffer_, seamBuffer_;
     int controlPointCount_ = 0;
     vk::UniqueDescriptorSetLayout setLayout_;

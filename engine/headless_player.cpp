@@ -31,7 +31,7 @@ Result<std::unique_ptr<HeadlessPlayer>> HeadlessPlayer::create(Context& context,
     frame.lighting = settings.lighting;
     p->renderer_->update(frame);
     if (settings.computeGrid > 0) {
-        auto evaluator = ComputeEvaluator::create(context, *p->model_, settings.computeGrid, settings.computeGrid);
+        auto evaluator = ComputeEvaluator::create(context, *p->model_, settings.computeGrid);
         if (!evaluator) return evaluator.error();
         p->evaluator_ = std::move(*evaluator);
         auto mesh = MeshRenderer::create(context, *p->evaluator_, p->target_->renderPass(), p->target_->samples());

@@ -36,7 +36,7 @@ Result<RenderedImage> renderHeadless(Context& context, std::span<const Surface<d
     std::unique_ptr<ComputeEvaluator> evaluator;
     std::unique_ptr<MeshRenderer> mesh;
     if (request.computePath) {
-        auto e = ComputeEvaluator::create(context, **model, request.computeGrid, request.computeGrid);
+        auto e = ComputeEvaluator::create(context, **model, request.computeGrid);
         if (!e) return e.error();
         evaluator = std::move(*e);
         auto m = MeshRenderer::create(context, *evaluator, (*target)->renderPass(), (*target)->samples());

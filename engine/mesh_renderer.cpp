@@ -8,8 +8,8 @@
 namespace mf {
 namespace {
 
-struct GridConstants {
-    int gridU, gridV;
+struct GridConstants {  // shaders/mesh.vert's
+    int firstVertex, gridV;
 };
 
 // Two triangles per grid cell, counter-clockwise seen from the side the surface normal faces.
@@ -29,11 +29,15 @@ std::vector<uint32_t> gridIndices(int gridU, int gridV) {
 Result<std::unique_ptr<MeshRenderer>> MeshRenderer::create(Context& context, const ComputeEvaluator& evaluator,
                                                            VkRenderPass renderPass, VkSampleCountFlagBits samples,
                                                            int frameSlots) {
-    if (evaluator.gridU() < 2 || evaluator.gridV() < 2) return Error{"the compute path needs a grid of at least 2 x 2"};
     std::unique_ptr<MeshRenderer> r(new MeshRenderer(context, evaluator));
     const VkDevice device = context.device();
-    const std::vector<uint32_t> indices = gridIndices(evaluator.gridU(), evaluator.gridV());
-    r->indexCount_ = static_cast<uint32_t>(indices.size());
+    std::vector<uint32_t> indices;
+    for (const SurfaceGrid& g : evaluator.grid().surfaces) {
+        r->draws_.push_back({static_cast<uint32_t>(indices.size()), 0});
+        const std::vector<uint32_t> surface = gridIndices(static_cast<int>(g.u.size()), static_cast<int>(g.v.size()));
+        indices.insert(indices.end(), surface.begin(), surface.end());
+        r->draws_.back().indexCount = static_cast<uint32_t>(surface.size());
+    }
     r->indices_ =
         Buffer(context, indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, MemoryUse::GpuOnly);
     r->indices_.upload(0, std::as_bytes(std::span(indices)));
@@ -66,17 +70,19 @@ void MeshRenderer::record(VkCommandBuffer cmd, int slot) const {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
     const VkDescriptorSet sets[2] = {vertices_.set, frames_->set(slot)};
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 2, sets, 0, nullptr);
-    const GridConstants grid{evaluator_.gridU(), evaluator_.gridV()};
-    vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof grid, &grid);
     vkCmdBindIndexBuffer(cmd, indices_.get(), 0, VK_INDEX_TYPE_UINT32);
-    const int surfaces = evaluator_.vertexCount() / (grid.gridU * grid.gridV);
-    for (int s = 0; s < surfaces; ++s)
-        vkCmdDrawIndexed(cmd, indexCount_, 1, 0, evaluator_.vertexOffset(s), static_cast<uint32_t>(s));
+    for (size_t s = 0; s < draws_.size(); ++s) {
+        const SurfaceGrid& g = evaluator_.grid().surfaces[s];
+        const GridConstants grid{g.firstVertex, static_cast<int>(g.v.size())};
+        vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof grid, &grid);
+        vkCmdDrawIndexed(cmd, draws_[s].indexCount, 1, draws_[s].firstIndex, g.firstVertex, static_cast<uint32_t>(s));
+    }
 }
 
 long long MeshRenderer::triangleCount() const {
-    return static_cast<long long>(indexCount_ / 3) *
-           (evaluator_.vertexCount() / (evaluator_.gridU() * evaluator_.gridV()));
+    long long indices = 0;
+    for (const Draw& d : draws_) indices += d.indexCount;
+    return indices / 3;
 }
 
 }  // namespace mf

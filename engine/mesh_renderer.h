@@ -2,7 +2,7 @@
 // The compute path of the renderer (issue 4): the ComputeEvaluator's grid of evaluated vertices
 // per surface, drawn as indexed triangles, shaded by the same fragment stage as the tessellation
 // path. Evaluation runs only when the control points change (an edit, a morph blend); a frame that
-// only moves the camera just draws. Fixed density: gridU x gridV vertices per surface.
+// only moves the camera just draws. Fixed density: each surface's grid of the evaluator.
 
 #include "engine/compute_evaluator.h"
 #include "engine/frame_uniforms.h"
@@ -23,8 +23,11 @@ private:
     MeshRenderer(Context& context, const ComputeEvaluator& evaluator) : context_(context), evaluator_(evaluator) {}
     Context& context_;
     const ComputeEvaluator& evaluator_;
+    struct Draw {
+        uint32_t firstIndex, indexCount;
+    };
+    std::vector<Draw> draws_;  // one per surface
     Buffer indices_;
-    uint32_t indexCount_ = 0;
     std::unique_ptr<FrameUniforms> frames_;
     vk::UniqueDescriptorSetLayout verticesLayout_;
     OwnedDescriptorSet vertices_;

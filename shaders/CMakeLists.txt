@@ -41,6 +41,7 @@ mimicface_add_shader(SOURCE tabulate_columns.comp)
 # Morph targets blended into the control points before evaluation.
 mimicface_add_shader(SOURCE morph_blend.comp)
 mimicface_add_shader(SOURCE evaluate_grid.comp)
+mimicface_add_shader(SOURCE seam_copy.comp)
 # The tessellation renderer (and the evaluation stage with vertex capture for parity tests).
 mimicface_add_shader(SOURCE surface.vert)
 mimicface_add_shader(SOURCE surface.tesc)

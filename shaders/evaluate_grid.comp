@@ -1,6 +1,6 @@
 #version 450
-// The compute evaluator: every surface at every point of its parameter grid, position and unit
-// normal, with the shared basis source (core/nurbs/shared_basis.h) the CPU reference includes.
+// The compute evaluator: every surface at every point of its parameter grid (engine/compute_grid.h),
+// position and unit normal, with the shared basis source (core/nurbs/shared_basis.h) the CPU reference includes.
 // As the CPU grid evaluator does, one workgroup takes one grid row of one surface: it blends the
 // degree + 1 control rows of its u-span into the homogeneous row curve R(v) (and dR/du) in shared
 // memory once, then each grid point costs a (degree + 1)-term blend with its column's v-basis,
@@ -27,16 +27,15 @@ void main() {
     GpuSurface s = surfaces[surfaceIndex];
     int i = int(gl_WorkGroupID.x);
     int lane = int(gl_LocalInvocationID.x);
-    float u = gridParameter(knotValues[s.knotUOffset + s.degreeU], knotValues[s.knotUOffset + s.rows], i, grid.gridU);
-    float v0 = knotValues[s.knotVOffset + s.degreeV], v1 = knotValues[s.knotVOffset + s.cols];
-    int rowStart = surfaceIndex * grid.gridU * grid.gridV + i * grid.gridV;
+    float u = gridParameters[grid.firstU + i];
+    int rowStart = grid.firstVertex + i * grid.gridV;
     int spanU = mfFindSpan(s.rows - 1, s.degreeU, u, s.knotUOffset);
 
     if (s.cols > kMaxSharedColumns) {
         for (int j = lane; j < grid.gridV; j += kGroupSize) {
-            float v = gridParameter(v0, v1, j, grid.gridV);
+            float v = gridParameters[grid.firstV + j];
             vec3 position, normal;
-            evaluateInSpan(s, spanU, columns[surfaceIndex * grid.gridV + j].span, u, v, position, normal);
+            evaluateInSpan(s, spanU, columns[grid.firstV + j].span, u, v, position, normal);
             vertices[rowStart + j] = GpuVertex(vec4(position, 1.0), vec4(normal, 0.0));
         }
         return;
@@ -57,7 +56,7 @@ void main() {
     barrier();
 
     for (int j = lane; j < grid.gridV; j += kGroupSize) {
-        GpuBasisColumn column = columns[surfaceIndex * grid.gridV + j];
+        GpuBasisColumn column = columns[grid.firstV + j];
         int spanV = column.span;
         vec4 point = vec4(0.0), du = vec4(0.0), dv = vec4(0.0);
         for (int l = 0; l <= s.degreeV; ++l) {
@@ -71,7 +70,7 @@ void main() {
         vec3 n = unnormalisedNormal(point, du, dv, position, tu, tv);
         vec3 normal;
         if (kApplyDegenerateRule && (s.flags & kSurfaceMayDegenerate) != 0 && normalIsDegenerate(s, n, tu, tv, point.w)) {
-            float v = gridParameter(v0, v1, j, grid.gridV);
+            float v = gridParameters[grid.firstV + j];
             evaluateInSpan(s, spanU, spanV, u, v, position, normal);  // applies the nudge rule
         } else {
             normal = n * inversesqrt(dot(n, n));

@@ -1,7 +1,13 @@
-// The compute evaluator's push constants and grid parameters (shared by its two passes).
-layout(push_constant) uniform Grid { int gridU; int gridV; int surface; } grid;
+// The compute evaluator's push constants and grid tables (shared by its passes): one surface's
+// grid per dispatch, its parameters in the table of every surface's u then v samples
+// (engine/compute_grid.h).
+layout(push_constant) uniform Grid {
+    int surface;
+    int gridU;        // samples along u (grid rows)
+    int gridV;        // and along v (grid columns)
+    int firstVertex;  // of the surface's grid: vertex (i, j) is firstVertex + i * gridV + j
+    int firstU;       // of its u samples in the parameter table
+    int firstV;       // of its v samples, which is also its first column's index
+} grid;
 
-// Parameter i of count, uniform over [start, end] and exact at the end.
-float gridParameter(float start, float end, int i, int count) {
-    return i == count - 1 ? end : start + (end - start) * float(i) / float(count - 1);
-}
+layout(std430, set = 1, binding = 2) readonly buffer GridParameters { float gridParameters[]; };

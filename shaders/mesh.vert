@@ -8,7 +8,7 @@
 #include "shaders/frame.glsl"
 
 layout(std430, set = 0, binding = 0) readonly buffer Vertices { GpuVertex vertices[]; };
-layout(push_constant) uniform Grid { int gridU, gridV; } grid;
+layout(push_constant) uniform Grid { int firstVertex, gridV; } grid;  // of the surface drawn
 
 layout(location = 0) out vec3 worldPosition;
 layout(location = 1) out vec3 worldNormal;
@@ -17,7 +17,7 @@ layout(location = 3) flat out int surfaceIndex;
 
 void main() {
     GpuVertex v = vertices[gl_VertexIndex];
-    int local = gl_VertexIndex - gl_InstanceIndex * grid.gridU * grid.gridV;
+    int local = gl_VertexIndex - grid.firstVertex;
     worldPosition = v.position.xyz;
     worldNormal = v.normal.xyz;
     gridCoord = vec2(local / grid.gridV, local % grid.gridV);

@@ -15,10 +15,10 @@ void main() {
     int j = int(gl_GlobalInvocationID.x);
     if (j >= grid.gridV) return;
     GpuSurface s = surfaces[grid.surface];
-    float v = gridParameter(knotValues[s.knotVOffset + s.degreeV], knotValues[s.knotVOffset + s.cols], j, grid.gridV);
+    float v = gridParameters[grid.firstV + j];
     int span = mfFindSpan(s.cols - 1, s.degreeV, v, s.knotVOffset);
     float nv[MF_MAX_DERIV + 1][MF_MAX_ORDER];
     mfBasisDerivs(span, v, s.degreeV, 1, s.knotVOffset, nv);
-    columns[grid.surface * grid.gridV + j] =
+    columns[grid.firstV + j] =
         GpuBasisColumn(vec4(nv[0][0], nv[0][1], nv[0][2], nv[0][3]), vec4(nv[1][0], nv[1][1], nv[1][2], nv[1][3]), span, 0, 0, 0);
 }

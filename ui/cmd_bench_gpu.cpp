@@ -92,7 +92,7 @@ std::vector<RenderFigure> benchCompute(Context& context, const GpuModel& model,
                                        std::span<const Surface<double>> surfaces, int grid) {
     auto target = OffscreenTarget::create(context, 1280, 720, 4);
     if (!target) throw vk::VulkanError("creating the target", VK_ERROR_INITIALIZATION_FAILED);
-    auto evaluator = ComputeEvaluator::create(context, model, grid, grid);
+    auto evaluator = ComputeEvaluator::create(context, model, grid);
     if (!evaluator) throw vk::VulkanError("creating the evaluator", VK_ERROR_INITIALIZATION_FAILED);
     (*evaluator)->evaluate();
     auto renderer = MeshRenderer::create(context, **evaluator, (*target)->renderPass(), (*target)->samples());
@@ -147,28 +147,25 @@ int benchGpu(CommandArgs args) {
         return 1;
     }
 
-    // Compute against CPU on the same points.
-    auto compute = ComputeEvaluator::create(c, **model, kGrid, kGrid);
-    const double points = double(surfaces.size()) * kGrid * kGrid;
+    // Compute against CPU on the same points (the compute grid's).
+    auto compute = ComputeEvaluator::create(c, **model, kGrid);
+    const double points = (*compute)->vertexCount();
     const Timing gpuTime = measure([&] { (*compute)->evaluate(); });
-    std::vector<float> params(kGrid);
     std::vector<SurfaceGridEvaluator<float>> cpu;
-    for (const auto& s : surfaces) {
-        const Surface<float> f = castSurface<float>(s);
-        for (int i = 0; i < kGrid; ++i)
-            params[static_cast<size_t>(i)] = f.uStart() + (f.uEnd() - f.uStart()) * i / (kGrid - 1);
-        std::vector<float> vparams(kGrid);
-        for (int j = 0; j < kGrid; ++j)
-            vparams[static_cast<size_t>(j)] = f.vStart() + (f.vEnd() - f.vStart()) * j / (kGrid - 1);
-        cpu.push_back(*SurfaceGridEvaluator<float>::create(f, params, vparams));
+    size_t largest = 0;
+    for (size_t k = 0; k < surfaces.size(); ++k) {
+        const SurfaceGrid& g = (*compute)->grid().surfaces[k];
+        const std::vector<float> u(g.u.begin(), g.u.end()), v(g.v.begin(), g.v.end());
+        cpu.push_back(*SurfaceGridEvaluator<float>::create(castSurface<float>(surfaces[k]), u, v));
+        largest = std::max(largest, u.size() * v.size());
     }
-    std::vector<Vec3<float>> positions(kGrid * kGrid), normals(kGrid * kGrid);
+    std::vector<Vec3<float>> positions(largest), normals(largest);
     const Timing cpuTime = measure([&] {
         for (const auto& e : cpu) (void)e.positionsNormals(positions, normals);
     });
 
     // Edit to result: one control point moved, uploaded, and the editing grid re-evaluated.
-    auto editCompute = ComputeEvaluator::create(c, **model, kEditGrid, kEditGrid);
+    auto editCompute = ComputeEvaluator::create(c, **model, kEditGrid);
     std::vector<Vec4<double>> edited = {surfaces[0].controlPoints[surfaces[0].controlPoints.size() / 2]};
     const Timing editTime = measure([&] {
         edited[0].z += 1e-3 * edited[0].w;

@@ -77,7 +77,7 @@ int runRender(CommandArgs args) {
                   "(default surfaces)",
                   &show);
     parser.option("path", "tess|compute", "tessellation shaders (default) or the compute evaluator's grids", &path);
-    parser.option("grid", "N", "compute path: vertices per surface and direction, 2..257 (default 65)", &grid);
+    parser.option("grid", "N", "compute path: about N x N vertices per surface, even in arc length, 2..257 (default 65)", &grid);
     parser.option("device", "NAME|INDEX", "Vulkan device (default: MIMICFACE_DEVICE, else the best GPU)", &device);
     parser.flag("validate", "enable the Vulkan validation layers and report their messages", &validate);
     parser.option("expression", "NAME=W,...",

@@ -13,15 +13,11 @@ double gridParameter(double start, double end, int i, int count) {
     return i == count - 1 ? end : start + (end - start) * i / (count - 1);
 }
 
-std::vector<SurfaceSample> gridSamples(const std::vector<Surface<double>>& surfaces, int grid) {
+std::vector<SurfaceSample> gridSamples(const ComputeGrid& grid) {
     std::vector<SurfaceSample> samples;
-    for (int k = 0; k < static_cast<int>(surfaces.size()); ++k) {
-        const auto& s = surfaces[static_cast<size_t>(k)];
-        for (int i = 0; i < grid; ++i)
-            for (int j = 0; j < grid; ++j)
-                samples.push_back(
-                    {k, gridParameter(s.uStart(), s.uEnd(), i, grid), gridParameter(s.vStart(), s.vEnd(), j, grid)});
-    }
+    for (size_t k = 0; k < grid.surfaces.size(); ++k)
+        for (double u : grid.surfaces[k].u)
+            for (double v : grid.surfaces[k].v) samples.push_back({static_cast<int>(k), u, v});
     return samples;
 }
 

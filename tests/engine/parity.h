@@ -2,6 +2,7 @@
 // Comparing GPU-evaluated vertices with the CPU double reference.
 
 #include "core/nurbs/surface.h"
+#include "engine/compute_grid.h"
 #include "engine/gpu_types.h"
 
 #include <span>
@@ -39,7 +40,7 @@ SeamCheck checkSeams(const std::vector<Surface<double>>& surfaces, const std::ve
 // The parameter i of count spread uniformly over [start, end], exact at the end.
 double gridParameter(double start, double end, int i, int count);
 
-// The compute evaluator's samples: every surface on a grid x grid of parameters, in its order.
-std::vector<SurfaceSample> gridSamples(const std::vector<Surface<double>>& surfaces, int grid);
+// The compute evaluator's samples (engine/compute_grid.h), in its vertex order.
+std::vector<SurfaceSample> gridSamples(const ComputeGrid& grid);
 
 }  // namespace mf::test

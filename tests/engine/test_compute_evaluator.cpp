@@ -5,30 +5,51 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <tuple>
+
 using namespace mf;
 
 namespace {
 
-// The compute evaluator's output for a grid x grid per surface against the CPU reference.
-test::Parity compare(const std::vector<Surface<double>>& surfaces, const ComputeEvaluator& gpu, int grid) {
+// The compute evaluator's output against the CPU reference at its samples.
+test::Parity compare(const std::vector<Surface<double>>& surfaces, const ComputeEvaluator& gpu) {
     const auto vertices = gpu.readVertices();
     for (const auto& v : vertices) CHECK(v.position.w == 1.0f);
-    return test::compareWithReference(surfaces, test::gridSamples(surfaces, grid), vertices);
+    return test::compareWithReference(surfaces, test::gridSamples(gpu.grid()), vertices);
 }
 
 }  // namespace
 
-TEST_CASE("compute evaluation matches the CPU double reference on a 65 x 65 grid", "[engine][compute-evaluator]") {
+TEST_CASE("compute evaluation matches the CPU double reference on a grid of about 65 x 65", "[engine][compute-evaluator]") {
     auto context = test::gpuTestContext();
     const auto surfaces = test::sheetModel();
     auto model = GpuModel::create(*context, surfaces);
     REQUIRE(model.ok());
-    auto gpu = ComputeEvaluator::create(*context, **model, 65, 65);
+    auto gpu = ComputeEvaluator::create(*context, **model, 65);
     REQUIRE(gpu.ok());
-    CHECK((*gpu)->vertexCount() == 6 * 65 * 65);
-    CHECK((*gpu)->vertexOffset(2) == 2 * 65 * 65);
+    // About 65 x 65 vertices per surface, spread evenly in arc length; every grid from the
+    // domain's start to its end, increasing.
+    int first = 0;
+    for (size_t k = 0; k < surfaces.size(); ++k) {
+        const SurfaceGrid& g = (*gpu)->grid().surfaces[k];
+        const Surface<double>& s = surfaces[k];
+        INFO("surface " << k << ": " << g.u.size() << " x " << g.v.size());
+        CHECK(g.firstVertex == first);
+        first += static_cast<int>(g.u.size() * g.v.size());
+        for (const auto& [samples, knots, degree, count] :
+             {std::tuple{&g.u, &s.knotsU, s.degreeU, s.rows}, std::tuple{&g.v, &s.knotsV, s.degreeV, s.cols}}) {
+            CHECK(samples->size() >= 8);
+            CHECK(samples->front() == (*knots)[static_cast<size_t>(degree)]);
+            CHECK(samples->back() == (*knots)[static_cast<size_t>(count)]);
+            CHECK(std::is_sorted(samples->begin(), samples->end()));
+            CHECK(std::adjacent_find(samples->begin(), samples->end()) == samples->end());
+        }
+    }
+    CHECK((*gpu)->vertexCount() == first);
+    CHECK(std::abs(first - 6 * 65 * 65) <= 6 * 65 * 65 / 10);
     (*gpu)->evaluate();
-    const test::Parity parity = compare(surfaces, **gpu, 65);
+    const test::Parity parity = compare(surfaces, **gpu);
     INFO("max position error " << parity.maxPositionError << " x diagonal, max normal angle "
                                << parity.maxNormalDegrees);
     CHECK(parity.maxPositionError <= 2e-6);
@@ -44,9 +65,9 @@ TEST_CASE("a collapsed edge gets the CPU reference's limit normals", "[engine][c
     auto model = GpuModel::create(*context, surfaces);
     CHECK((*model)->surface(0).flags == gpu::kSurfaceMayDegenerate);
     CHECK((*model)->surface(1).flags == 0);
-    auto gpu = ComputeEvaluator::create(*context, **model, 33, 33);
+    auto gpu = ComputeEvaluator::create(*context, **model, 33);
     (*gpu)->evaluate();
-    const test::Parity parity = compare(surfaces, **gpu, 33);
+    const test::Parity parity = compare(surfaces, **gpu);
     INFO("max position error " << parity.maxPositionError << ", normal angle " << parity.maxNormalDegrees);
     CHECK(parity.maxPositionError <= 2e-6);
     // At the collapsed edge both nudge towards the centre, the GPU by 1e-4 of the range (float noise
@@ -59,7 +80,7 @@ TEST_CASE("an edit uploads its range and the next evaluation reflects it", "[eng
     auto context = test::gpuTestContext();
     auto surfaces = test::sheetModel();
     auto model = GpuModel::create(*context, surfaces);
-    auto gpu = ComputeEvaluator::create(*context, **model, 17, 17);
+    auto gpu = ComputeEvaluator::create(*context, **model, 17);
     (*gpu)->evaluate();
     // Move one row of surface 4's net and change a weight.
     Surface<double>& s = surfaces[4];
@@ -70,7 +91,7 @@ TEST_CASE("an edit uploads its range and the next evaluation reflects it", "[eng
     }
     REQUIRE((*model)->updateControlPoints(4, 2 * s.cols, row).ok());
     (*gpu)->evaluate();
-    const test::Parity parity = compare(surfaces, **gpu, 17);
+    const test::Parity parity = compare(surfaces, **gpu);
     CHECK(parity.maxPositionError <= 2e-6);
     CHECK(parity.maxNormalDegrees <= 0.01);
     test::requireNoValidationErrors(*context);
@@ -86,7 +107,7 @@ TEST_CASE("the GPU model refuses what it cannot hold", "[engine][gpu-model]") {
     surfaces[1].at(0, 0).w = 1;
     auto model = GpuModel::create(*context, surfaces);
     REQUIRE(model.ok());
-    CHECK(ComputeEvaluator::create(*context, **model, 1, 9).error().message.find("outside 2..4096") !=
+    CHECK(ComputeEvaluator::create(*context, **model, 1).error().message.find("outside 2..1024") !=
           std::string::npos);
     const std::vector<Vec4<double>> two(2, Vec4<double>(0, 0, 0, 1));
     CHECK((*model)->updateControlPoints(9, 0, two).message() == "surface 9 does not exist");

@@ -43,7 +43,7 @@ void checkParity(Context& context, const SurfaceModel& neutral, const Expression
     const std::vector<DeltaNet> deltas = concatenatedDeltas(set);
     auto blender = MorphBlender::create(context, **model, deltas);
     REQUIRE(blender.ok());
-    auto compute = ComputeEvaluator::create(context, **model, kGrid, kGrid);
+    auto compute = ComputeEvaluator::create(context, **model, kGrid);
     REQUIRE(compute.ok());
     for (const std::vector<double>& weights : frames) {
         REQUIRE((*blender)->setWeights(weights).ok());
@@ -56,7 +56,7 @@ void checkParity(Context& context, const SurfaceModel& neutral, const Expression
         auto posed = poseFace(neutral, set, named);
         REQUIRE(posed.ok());
         const auto expected = surfacesOf(*posed);
-        const std::vector<test::SurfaceSample> samples = test::gridSamples(expected, kGrid);
+        const std::vector<test::SurfaceSample> samples = test::gridSamples((*compute)->grid());
         const std::vector<gpu::GpuVertex> vertices = (*compute)->readVertices();
         const test::Parity parity = test::compareWithReference(expected, samples, vertices);
         // Normals where du x dv degenerates (collapsed edges: the eyes' and lips' corners) are limits,

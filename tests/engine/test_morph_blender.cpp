@@ -39,7 +39,7 @@ TEST_CASE("GPU morph blending equals the CPU blend, frame after frame", "[engine
         for (auto& d : net) d = glm::dvec4(offset(rng), offset(rng), offset(rng), weightDelta(rng));
     auto blender = MorphBlender::create(*context, **model, deltas);
     REQUIRE(blender.ok());
-    auto compute = ComputeEvaluator::create(*context, **model, 17, 17);
+    auto compute = ComputeEvaluator::create(*context, **model, 17);
     for (const std::vector<double>& weights : {std::vector<double>{0.7, -0.3, 1.2}, {0.0, 0.0, 0.0}, {1.0, 1.0, 0.5}}) {
         REQUIRE((*blender)->setWeights(weights).ok());
         context->runOnce([&](VkCommandBuffer cmd) {
@@ -48,7 +48,7 @@ TEST_CASE("GPU morph blending equals the CPU blend, frame after frame", "[engine
         });
         const auto expected = blendOnCpu(surfaces, deltas, weights);
         const test::Parity parity =
-            test::compareWithReference(expected, test::gridSamples(expected, 17), (*compute)->readVertices());
+            test::compareWithReference(expected, test::gridSamples((*compute)->grid()), (*compute)->readVertices());
         INFO("weights " << weights[0] << " " << weights[1] << " " << weights[2] << ": position "
                         << parity.maxPositionError << ", normal " << parity.maxNormalDegrees);
         CHECK(parity.maxPositionError <= 2e-6);

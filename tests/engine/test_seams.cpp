@@ -3,6 +3,7 @@
 // and adaptive levels and in the compute path.
 
 #include "core/io/zsm.h"
+#include "engine/compute_evaluator.h"
 #include "tests/engine/capture_rig.h"
 #include "tests/engine/gpu_test_context.h"
 #include "tests/engine/parity.h"
@@ -60,6 +61,30 @@ TEST_CASE("the tessellation path meets bitwise along every seam between surfaces
                                                 << records[k].coordinates.y << ") of surface " << samples[k].surface);
         CHECK(seams.differing == 0);
         // Still the surfaces the CPU evaluates (positions; normals are the parity tests' concern).
+        CHECK(test::compareWithReference(surfaces, samples, vertices).maxPositionError <= 2e-6);
+    }
+    test::requireNoValidationErrors(*context);
+}
+
+TEST_CASE("the compute path meets bitwise along every seam between surfaces", "[engine][seams]") {
+    auto context = test::gpuTestContext();
+    const auto surfaces = genericFace();
+    auto model = GpuModel::create(*context, surfaces);
+    REQUIRE(model.ok());
+    for (int grid : {5, 25, 65}) {
+        auto compute = ComputeEvaluator::create(*context, **model, grid);
+        REQUIRE(compute.ok());
+        (*compute)->evaluate();
+        const auto vertices = (*compute)->readVertices();
+        const auto samples = test::gridSamples((*compute)->grid());
+        const test::SeamCheck seams = test::checkSeams(surfaces, samples, vertices);
+        INFO("grid " << grid << ": " << vertices.size() << " vertices, " << seams.pairs << " pairs on seams, "
+                     << seams.differing << " differ (by up to " << seams.largestGap << " cm)");
+        CHECK(seams.pairs > 20 * grid);
+        for (auto [i, j] : seams.firstDiffering)
+            for (size_t k : {i, j})
+                UNSCOPED_INFO("differs: surface " << samples[k].surface << " at (" << samples[k].u << ", " << samples[k].v << ")");
+        CHECK(seams.differing == 0);
         CHECK(test::compareWithReference(surfaces, samples, vertices).maxPositionError <= 2e-6);
     }
     test::requireNoValidationErrors(*context);

@@ -185,7 +185,7 @@ Status Editor::createComputePath() {
     evaluator_.reset();
     if (!gpuModel_) return {};
     meshGrid_ = std::clamp(settings_.computeGrid, 2, 257);
-    auto evaluator = ComputeEvaluator::create(*context_, *gpuModel_, meshGrid_, meshGrid_);
+    auto evaluator = ComputeEvaluator::create(*context_, *gpuModel_, meshGrid_);
     if (!evaluator) return evaluator.error();
     evaluator_ = std::move(*evaluator);
     auto mesh =

@@ -19,7 +19,7 @@ struct ViewSettings {
     bool showSurfaces = true, showCurves = true, showControlNet = false, showControlPoints = true, showAxes = true;
     bool wireframe = false;
     bool computePath = true;  // the compute evaluator's grids (the faster path on lavapipe), else tessellation
-    int computeGrid = 25;     // vertices per surface and direction on the compute path
+    int computeGrid = 25;     // compute path: about this squared vertices per surface
     bool adaptiveTessellation = true;
     int fixedLevel = 8;
     float targetEdgePixels = 16.0f;
