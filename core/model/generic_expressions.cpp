@@ -1,10 +1,12 @@
 #include "core/model/generic_expressions.h"
 
 #include "core/model/expression_pose.h"
+#include "core/nurbs/knot_ops.h"
 
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <optional>
 
 namespace mf {
 
@@ -30,23 +32,47 @@ std::vector<std::pair<int, int>> genericDisplacementCoverage(const SurfaceModel&
 
 namespace {
 
-// The built surfaces' seams hold for the model if its nets, knots and boundaries are theirs (the
-// line between the halves of a split patch is fitted with the patch: it is not compared).
+// The built surface refined to the model's knots, if the model's knot vectors contain its own
+// (knot insertion, The NURBS Book A5.4, leaves the surface and its boundary unchanged); else none.
+std::optional<Surface<double>> refinedTo(const Surface<double>& built, const Surface<double>& model) {
+    if (built.degreeU != model.degreeU || built.degreeV != model.degreeV) return std::nullopt;
+    Surface<double> out = built;
+    for (const Direction d : {Direction::U, Direction::V}) {
+        const std::vector<double>& have = d == Direction::U ? out.knotsU : out.knotsV;
+        const std::vector<double>& want = d == Direction::U ? model.knotsU : model.knotsV;
+        if (have == want) continue;
+        // The model's knots that the built surface lacks; if it has one the model lacks, the
+        // refined knots are not the model's (checked below).
+        const std::vector<double> extra = missingKnots<double>(have, want);
+        auto refined = refineSurfaceKnots<double>(out, d, extra);
+        if (!refined) return std::nullopt;
+        out = std::move(*refined);
+    }
+    if (out.knotsU != model.knotsU || out.knotsV != model.knotsV || out.rows != model.rows || out.cols != model.cols)
+        return std::nullopt;
+    return out;
+}
+
+// The built surfaces' seams hold for the model if its boundaries are theirs: the same degrees, the
+// same knots or a refinement of them (e.g. knots inserted across the lips after the neutral fit,
+// so that the expression deltas can change faster next to the mouth line), and the same boundary
+// control points (the line between the halves of a split patch is fitted with the patch: it is not
+// compared).
 Status sameBoundaries(const SurfaceModel& model, const GenericSurfaces& built) {
     if (model.features.size() != built.model.features.size())
         return Error{"the model has " + std::to_string(model.features.size()) + " surfaces, the topology builds " +
                      std::to_string(built.model.features.size())};
     for (size_t k = 0; k < model.features.size(); ++k) {
-        const Surface<double>&a = model.features[k].surface, &b = built.model.features[k].surface;
+        const Surface<double>& a = model.features[k].surface;
+        const std::optional<Surface<double>> b = refinedTo(built.model.features[k].surface, a);
         const PatchPart part = built.parts[k].part;
-        bool same = a.rows == b.rows && a.cols == b.cols && a.degreeU == b.degreeU && a.degreeV == b.degreeV &&
-                    a.knotsU == b.knotsU && a.knotsV == b.knotsV;
+        bool same = b.has_value();
         for (int i = 0; same && i < a.rows; ++i)
             for (int j = 0; same && j < a.cols; ++j) {
                 const bool splitLine =
                     (part == PatchPart::Lower && j == a.cols - 1) || (part == PatchPart::Upper && j == 0);
                 if ((i == 0 || j == 0 || i == a.rows - 1 || j == a.cols - 1) && !splitLine)
-                    same = glm::distance(cartesian(a.at(i, j)), cartesian(b.at(i, j))) <= kGenericJoinTolerance;
+                    same = glm::distance(cartesian(a.at(i, j)), cartesian(b->at(i, j))) <= kGenericJoinTolerance;
             }
         if (!same)
             return Error{"surface " + std::to_string(k) +

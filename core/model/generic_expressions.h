@@ -30,8 +30,9 @@ struct GenericExpressions {
 };
 
 // built: the surfaces as buildGenericSurfaces makes them from the curves and topology, for their
-// seams (boundaries); `model` must have their nets, knots and boundary control points (its
-// interiors are fitted to the scan). Refuses shapes that do not cover a mapped vertex.
+// seams (boundaries); `model` must have their boundary control points and their knots, or a
+// refinement of them (knots inserted after the neutral fit: the same surfaces with more control
+// points; its interiors are fitted to the scan). Refuses shapes that do not cover a mapped vertex.
 Result<GenericExpressions> fitGenericExpressions(const SurfaceModel& model, const GenericSurfaces& built,
                                                  const ObjMesh& neutralScan, const ScanDisplacements& shapes);
 

@@ -134,6 +134,24 @@ void unifyCopies(GenericSurfaces& out) {
     }
 }
 
+// One knot across each lip beside the mouth line, after the neutral fit (knot insertion moves
+// nothing). The lips' rims lie 0.05 to 0.07 of the lips' patch from the line in v, and with one
+// cubic span across each lip an expression could not move a rim away from the closed line and
+// keep the rest of the lip still: jawOpen and mouthClose fitted to 0.06-0.08 cm RMS, 0.005 with
+// the knots. (Inserted before the fit, the knots let the neutral fit ripple instead.)
+Status refineLips(GenericSurfaces& out) {
+    constexpr double kFromMouthLine = 0.06;
+    for (const SurfaceTopology& st : out.parts) {
+        if (st.id != sfUpperLip && st.id != sfLowerLip) continue;
+        Surface<double>& patch = out.patches[static_cast<size_t>(st.patch)];
+        const double v = 0.5 + (st.id == sfUpperLip ? kFromMouthLine : -kFromMouthLine);
+        auto refined = refineSurfaceKnots<double>(patch, Direction::V, std::span(&v, 1));
+        if (!refined) return Error{"the lips' knot: " + refined.error().message};
+        patch = std::move(*refined);
+    }
+    return {};
+}
+
 }  // namespace
 
 Result<GenericSurfaces> buildGenericSurfaces(const GenericCurves& curves, const FaceTopology& topology) {
@@ -210,6 +228,7 @@ Result<std::vector<SurfaceRegionFit>> fitGenericSurfaces(GenericSurfaces& surfac
         patch = std::move(fit->surface);
         fits.push_back({fit->pointsUsed, fit->fitted, fit->rmsBefore, fit->rmsAfter});
     }
+    if (Status s = refineLips(surfaces); !s) return s.error();
     if (Status s = splitIntoFeatures(surfaces); !s) return s.error();
     unifyCopies(surfaces);
     return fits;

@@ -55,7 +55,8 @@ inline constexpr double kGenericJoinTolerance = 1e-9;  // cm: curve ends that mu
 Result<GenericSurfaces> buildGenericSurfaces(const GenericCurves& curves, const FaceTopology& topology);
 
 // Fits every patch's interior to the scan vertices of its region (core/model/scan_region.h;
-// boundary fixed), then splits the patches into the features again. result[i] belongs to patch i.
+// boundary fixed), inserts a knot across each lip beside the mouth line (room for the
+// expressions), then splits the patches into the features again. result[i] belongs to patch i.
 struct SurfaceRegionFit {
     size_t pointsUsed = 0;
     bool fitted = false;

@@ -11,9 +11,10 @@
 namespace mf::interop {
 
 inline constexpr double kToleranceCm = 1e-9;
-// Normals on collapsed edges (occt_readback.h): at the same nudged parameter, and against OCCT's
-// limit normal, which MimicFace's nudge approximates to a few 1e-6.
-inline constexpr double kSingularNormalTolerance = 1e-7;
+// Normals on collapsed edges (occt_readback.h): at the same nudged parameter (where the normal
+// turns fastest, as at the lips' corners, two double evaluators agree to about 1e-7), and against
+// OCCT's limit normal, which MimicFace's nudge approximates to a few 1e-6.
+inline constexpr double kSingularNormalTolerance = 2e-7;
 inline constexpr double kLimitNormalTolerance = 1e-5;
 
 int countShapes(const TopoDS_Shape& shape, TopAbs_ShapeEnum type);

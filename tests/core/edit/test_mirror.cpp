@@ -104,7 +104,7 @@ TEST_CASE("the generic face's mirror map: statistics, one-to-one, feature pairs"
                           << s.maxFallbackError << " of the diagonal, cross-check rejections " << s.rejectedByFeatures);
     CHECK(s.logicalPoints == doc.logicalCount());
     CHECK(s.matched() + s.unmatched == s.logicalPoints);
-    // Today's figures (assets/generic_face.*: 8,243 logical points): 1,590 exact, 8,165 in all.
+    // Today's figures (assets/generic_face.*: 8,309 logical points): 1,656 exact, 8,231 in all.
     // The scan is not symmetric, so the harmonised knots of left and right patches differ.
     CHECK(s.exactPairs * 2 + s.exactOnPlane >= 1550);
     CHECK(s.matched() >= 8100);

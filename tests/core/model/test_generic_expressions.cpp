@@ -9,6 +9,7 @@
 #include "core/model/expression_pose.h"
 #include "core/model/generic_expressions.h"
 #include "core/model/shared_points.h"
+#include "core/nurbs/knot_ops.h"
 #include "tests/core/model/generic_face_inputs.h"
 
 #include <catch2/catch.hpp>
@@ -107,16 +108,16 @@ TEST_CASE("generic expressions: 53 ARKit-named units, every one reproducing its 
         INFO(fitted.set.units[k].name << ": RMS " << s.rms << " cm, max " << s.max << " cm at vertex "
                                       << s.worstVertex);
         CHECK(std::string(arkitUnits()[k].unit) == fitted.set.units[k].name);
-        // The stated bounds (README): RMS <= 0.08 cm and max <= 0.95 cm for every unit; the worst
-        // are the units that open the mouth (jawOpen, mouthClose), whose mouth line stays closed.
-        CHECK(s.rms <= 0.08);
-        CHECK(s.max <= 0.95);
+        // The stated bounds (README): RMS <= 0.012 cm and max <= 0.16 cm for every unit; the worst
+        // are the blinks (the eyes' surfaces hold few scan vertices).
+        CHECK(s.rms <= 0.012);
+        CHECK(s.max <= 0.16);
         // The expressed vertices are nearly as near the expressed face as the neutral ones are to the neutral face.
-        CHECK(s.expressedRms <= fitted.neutralRms + 0.05);
+        CHECK(s.expressedRms <= fitted.neutralRms + 0.005);
         rms.push_back(s.rms);
     }
     std::sort(rms.begin(), rms.end());
-    CHECK(rms[rms.size() / 2] <= 0.006);  // median
+    CHECK(rms[rms.size() / 2] <= 0.002);  // median
 }
 
 TEST_CASE("generic expressions: expressed faces stay watertight", "[model][expressions][assets]") {
@@ -249,4 +250,31 @@ TEST_CASE("generic expressions: an opening mouth line parts the lips and keeps e
         else
             CHECK(e.gap <= 1e-9);
     }
+}
+
+TEST_CASE("generic expressions: a knot across each lip beside the mouth line lets the closed line follow the lips",
+          "[model][expressions][assets]") {
+    // With one cubic span across each lip, a closed mouth line could not follow the scan's lips
+    // where they part: in jawOpen the upper lip's rim (0.068 in v above the line) drops 0.25 cm,
+    // the lower lip's (0.046 below) 3.5 cm, and the cubic rang across the whole lip (0.064 cm
+    // RMS). The generic face has one knot in each lip 0.06 from the line, inserted after the
+    // neutral fit; the surfaces built before the fit have not, and the fit accepts the refinement.
+    const Fixture& f = fixture();
+    for (const auto& [id, knot] : {std::pair{sfUpperLip, 0.56}, std::pair{sfLowerLip, 0.44}}) {
+        CHECK(knotMultiplicity<double>(f.model.features[static_cast<size_t>(id)].surface.knotsV, knot) == 1);
+        CHECK(knotMultiplicity<double>(f.built.model.features[static_cast<size_t>(id)].surface.knotsV, knot) == 0);
+    }
+    for (const char* name : {"jawOpen", "mouthClose"}) {
+        const ExpressionFitStats& s = f.fitted.stats[static_cast<size_t>(f.fitted.set.findUnit(name))];
+        INFO(name << ": RMS " << s.rms << " cm, max " << s.max << " cm");
+        CHECK(s.rms <= 0.006);  // measured 0.0050 for both
+        CHECK(s.max <= 0.08);
+    }
+    // A model whose boundary is not the built one's is still refused.
+    SurfaceModel moved = f.model;
+    Surface<double>& lip = moved.features[sfUpperLip].surface;
+    lip.at(17, lip.cols - 1).y += 0.01;
+    ScanDisplacements one = f.shapes;
+    std::erase_if(one.shapes, [](const ScanShape& s) { return s.name != "jawOpen"; });
+    CHECK_FALSE(fitGenericExpressions(moved, f.built, test::genericFaceInputs().scan, one).ok());
 }
