@@ -28,7 +28,9 @@ PushConstants pushConstants(const ComputeGrid& grid, int s, int firstParameter) 
     return {s, gridU, gridV, g.firstVertex, firstParameter, firstParameter + gridU};
 }
 
-uint32_t groups(size_t count) { return static_cast<uint32_t>((count + kGroup - 1) / kGroup); }
+uint32_t groups(size_t count) {
+    return static_cast<uint32_t>((count + kGroup - 1) / kGroup);
+}
 
 }  // namespace
 

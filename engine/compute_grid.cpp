@@ -1,13 +1,12 @@
 #include "engine/compute_grid.h"
 
+#include "core/util/disjoint_sets.h"
+
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 namespace mf {
 namespace {
-
-constexpr int kCollapsedEdge = 8;  // GpuPatchSeams::edgeMap of a collapsed edge, + the corner
 
 // One direction of one surface: its knots and, per knot span, its length, steps and first sample.
 struct Direction {
@@ -16,16 +15,6 @@ struct Direction {
     std::vector<double> length;
     std::vector<int> steps, firstSample;  // indexed by span
     bool nonEmpty(int k) const { return (*knots)[size_t(k)] < (*knots)[size_t(k + 1)]; }
-};
-
-struct UnionFind {
-    explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-    int find(int i) {
-        while (parent[size_t(i)] != i) i = parent[size_t(i)] = parent[size_t(parent[size_t(i)])];
-        return i;
-    }
-    void join(int a, int b) { parent[size_t(find(a))] = find(b); }
-    std::vector<int> parent;
 };
 
 constexpr int kIsolines = 5;  // across the surface, where a span's length is measured
@@ -65,7 +54,8 @@ ComputeGrid planComputeGrid(std::span<const Surface<double>> surfaces, std::span
             dir.steps.assign(size_t(dir.count), 0);
             dir.firstSample.assign(size_t(dir.count), -1);
             for (int k = dir.degree; k < dir.count; ++k)
-                if (dir.nonEmpty(k)) dir.length[size_t(k)] = spanLength(s, d, (*dir.knots)[size_t(k)], (*dir.knots)[size_t(k + 1)]);
+                if (dir.nonEmpty(k))
+                    dir.length[size_t(k)] = spanLength(s, d, (*dir.knots)[size_t(k)], (*dir.knots)[size_t(k + 1)]);
             directions.push_back(std::move(dir));
             firstNode.push_back(nodes);
             nodes += directions.back().count;
@@ -73,14 +63,14 @@ ComputeGrid planComputeGrid(std::span<const Surface<double>> surfaces, std::span
     const auto node = [&](int surface, int d, int span) { return firstNode[size_t(2 * surface + d)] + span; };
 
     // Spans across a seam are one class; an edge u = const runs along v and the other way round.
-    UnionFind classes(static_cast<size_t>(nodes));
+    DisjointSets classes(static_cast<size_t>(nodes));
     const auto spanNode = [&](int patch, int edge) {
         const gpu::GpuPatch& p = patches[size_t(patch)];
         return edge % 2 == 0 ? node(p.surface, 1, p.spanV) : node(p.surface, 0, p.spanU);
     };
     for (size_t p = 0; p < patches.size(); ++p)
         for (int e = 0; e < 4; ++e)
-            if (seams[p].edgePatch[e] >= 0 && seams[p].edgeMap[e] < kCollapsedEdge)
+            if (seams[p].edgePatch[e] >= 0 && seams[p].edgeMap[e] < gpu::kSeamCollapsedEdge)
                 classes.join(spanNode(int(p), e), spanNode(seams[p].edgePatch[e], seams[p].edgeMap[e] & 3));
     // Each class's longest span, and whether it holds a surface's first or last span.
     std::vector<double> classLength(static_cast<size_t>(nodes), 0);
@@ -161,7 +151,9 @@ ComputeGrid planComputeGrid(std::span<const Surface<double>> surfaces, std::span
         const auto it = std::lower_bound(samples.begin(), samples.end(), at);
         return it != samples.end() && *it == at ? int(it - samples.begin()) : -1;
     };
-    const auto steps = [&](int surface, int d, int span) { return directions[size_t(2 * surface + d)].steps[size_t(span)]; };
+    const auto steps = [&](int surface, int d, int span) {
+        return directions[size_t(2 * surface + d)].steps[size_t(span)];
+    };
     const auto spanEnd = [&](int surface, int d, int span) {
         return sample(surface, d, span, std::max(steps(surface, d, span), 1));
     };
@@ -184,15 +176,16 @@ ComputeGrid planComputeGrid(std::span<const Surface<double>> surfaces, std::span
     for (size_t p = 0; p < patches.size(); ++p) {
         const gpu::GpuPatchSeams& seam = seams[p];
         for (int c = 0; c < 4; ++c)
-            if (seam.cornerPatch[c] >= 0) copy(cornerVertex(int(p), c), cornerVertex(seam.cornerPatch[c], seam.cornerMap[c]));
+            if (seam.cornerPatch[c] >= 0)
+                copy(cornerVertex(int(p), c), cornerVertex(seam.cornerPatch[c], seam.cornerMap[c]));
         for (int e = 0; e < 4; ++e) {
             if (seam.edgePatch[e] < 0) continue;
             const gpu::GpuPatch& q = patches[p];
             const int n = e % 2 == 0 ? steps(q.surface, 1, q.spanV) : steps(q.surface, 0, q.spanU);
             const int map = seam.edgeMap[e];
             for (int k = 0; k <= n; ++k) {
-                if (map >= kCollapsedEdge)
-                    copy(edgeVertex(int(p), e, k), cornerVertex(seam.edgePatch[e], map - kCollapsedEdge));
+                if (map >= gpu::kSeamCollapsedEdge)
+                    copy(edgeVertex(int(p), e, k), cornerVertex(seam.edgePatch[e], map - gpu::kSeamCollapsedEdge));
                 else if (k > 0 && k < n)  // the ends are corners
                     copy(edgeVertex(int(p), e, k), edgeVertex(seam.edgePatch[e], map & 3, map >= 4 ? n - k : k));
             }

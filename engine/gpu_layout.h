@@ -43,10 +43,12 @@ struct GpuPatch {
 // (1, 1), index 2 u + v.
 struct GpuPatchSeams {
     int edgePatch[4];
-    int edgeMap[4];  // the owner's edge, + 4 where it runs the other way; a collapsed edge: 8 + the owner's corner
+    int edgeMap[4];  // the owner's edge, + 4 where it runs the other way; collapsed: kSeamCollapsedEdge + corner
     int cornerPatch[4];
     int cornerMap[4];  // the owner's corner
 };
+// GpuPatchSeams::edgeMap of a collapsed edge (a point), plus the owner's corner at that point.
+const int kSeamCollapsedEdge = 8;
 
 // The v-basis of one grid column of the compute evaluator, tabulated once per surface: the
 // degree + 1 non-zero basis functions of the column's span, their first derivatives, the span.

@@ -148,7 +148,7 @@ Result<std::unique_ptr<GpuModel>> GpuModel::create(Context& context, std::span<c
     const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindings};
     m->descriptors_ = allocateDescriptorSet(device, m->setLayout_.get(), std::span(&poolSize, 1));
     const Buffer* buffers[kBindings] = {&m->surfaceBuffer_, &m->controlBuffer_, &m->knotBuffer_, &m->patchBuffer_,
-                                       &m->seamBuffer_};
+                                        &m->seamBuffer_};
     writeStorageSet(device, m->descriptors_.set, buffers);
     return m;
 }

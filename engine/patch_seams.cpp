@@ -1,16 +1,16 @@
 #include "engine/patch_seams.h"
 
+#include "core/util/disjoint_sets.h"
+
 #include <algorithm>
 #include <array>
 #include <map>
-#include <numeric>
 
 namespace mf {
 namespace {
 
-constexpr int kEdgeSamples = 5;       // at 0, 1/4, 1/2, 3/4, 1 along an edge
-constexpr double kTolerance = 1e-7;   // of the model's bounding-box diagonal
-constexpr int kCollapsedEdge = 8;     // GpuPatchSeams::edgeMap of a collapsed edge, + the corner
+constexpr int kEdgeSamples = 5;      // at 0, 1/4, 1/2, 3/4, 1 along an edge
+constexpr double kTolerance = 1e-7;  // of the model's bounding-box diagonal
 
 struct Span {
     double u0, u1, v0, v1;
@@ -24,10 +24,14 @@ Span spanOf(const Surface<double>& s, const gpu::GpuPatch& p) {
 // Tessellation coordinates of the point at c along edge e (gl_TessCoord's convention).
 std::array<double, 2> edgeCoordinates(int edge, double c) {
     switch (edge) {
-        case 0: return {0, c};
-        case 1: return {c, 0};
-        case 2: return {1, c};
-        default: return {c, 1};
+        case 0:
+            return {0, c};
+        case 1:
+            return {c, 0};
+        case 2:
+            return {1, c};
+        default:
+            return {c, 1};
     }
 }
 
@@ -38,15 +42,19 @@ Vec3<double> pointAt(const Surface<double>& s, const Span& span, std::array<doub
 // Whether the patch's edge e lies on its surface's boundary.
 bool onBoundary(const Surface<double>& s, const Span& span, int edge) {
     switch (edge) {
-        case 0: return span.u0 == s.uStart();
-        case 1: return span.v0 == s.vStart();
-        case 2: return span.u1 == s.uEnd();
-        default: return span.v1 == s.vEnd();
+        case 0:
+            return span.u0 == s.uStart();
+        case 1:
+            return span.v0 == s.vStart();
+        case 2:
+            return span.u1 == s.uEnd();
+        default:
+            return span.v1 == s.vEnd();
     }
 }
 
 struct Item {
-    int patch, index;  // index: the edge or the corner
+    int patch, index;                               // index: the edge or the corner
     std::array<Vec3<double>, kEdgeSamples> points;  // a corner uses points[0]
 };
 
@@ -54,32 +62,15 @@ bool near(const Vec3<double>& a, const Vec3<double>& b, double tolerance) {
     return std::abs(a.x - b.x) <= tolerance && std::abs(a.y - b.y) <= tolerance && std::abs(a.z - b.z) <= tolerance;
 }
 
-int findRoot(std::vector<int>& parent, int i) {
-    while (parent[static_cast<size_t>(i)] != i) i = parent[static_cast<size_t>(i)] = parent[static_cast<size_t>(parent[static_cast<size_t>(i)])];
-    return i;
-}
-
-// Groups of items that `same` joins (transitively), found by sweeping the items sorted by x of
-// points[key]; each group lists its items in input order.
+// Groups (of two or more) of the items that `same` joins, transitively, comparing items whose
+// points[key] lie within the tolerance in x; each group lists its items in input order.
 template <class Same>
 std::vector<std::vector<int>> groupItems(const std::vector<Item>& items, int key, double tolerance, Same same) {
-    std::vector<int> order(items.size()), parent(items.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::iota(parent.begin(), parent.end(), 0);
-    std::sort(order.begin(), order.end(), [&](int a, int b) {
-        return items[static_cast<size_t>(a)].points[static_cast<size_t>(key)].x <
-               items[static_cast<size_t>(b)].points[static_cast<size_t>(key)].x;
-    });
-    for (size_t i = 0; i < order.size(); ++i) {
-        const Item& a = items[static_cast<size_t>(order[i])];
-        for (size_t j = i + 1; j < order.size(); ++j) {
-            const Item& b = items[static_cast<size_t>(order[j])];
-            if (b.points[static_cast<size_t>(key)].x - a.points[static_cast<size_t>(key)].x > tolerance) break;
-            if (same(a, b)) parent[static_cast<size_t>(findRoot(parent, order[i]))] = findRoot(parent, order[j]);
-        }
-    }
+    DisjointSets sets = joinNear(
+        items.size(), [&](int i) { return items[static_cast<size_t>(i)].points[static_cast<size_t>(key)].x; },
+        tolerance, [&](int a, int b) { return same(items[static_cast<size_t>(a)], items[static_cast<size_t>(b)]); });
     std::vector<std::vector<int>> groups(items.size());
-    for (int i = 0; i < static_cast<int>(items.size()); ++i) groups[static_cast<size_t>(findRoot(parent, i))].push_back(i);
+    for (int i = 0; i < static_cast<int>(items.size()); ++i) groups[static_cast<size_t>(sets.find(i))].push_back(i);
     std::erase_if(groups, [](const std::vector<int>& g) { return g.size() < 2; });
     return groups;
 }
@@ -117,7 +108,8 @@ std::vector<gpu::GpuPatchSeams> findPatchSeams(std::span<const Surface<double>> 
             if (!edgeOnBoundary[e]) continue;
             Item item{i, e, {}};
             for (int k = 0; k < kEdgeSamples; ++k)
-                item.points[static_cast<size_t>(k)] = pointAt(s, span, edgeCoordinates(e, k / double(kEdgeSamples - 1)));
+                item.points[static_cast<size_t>(k)] =
+                    pointAt(s, span, edgeCoordinates(e, k / double(kEdgeSamples - 1)));
             (collapsed(item) ? collapsedEdges : edges).push_back(item);
         }
         for (int c = 0; c < 4; ++c) {
@@ -130,14 +122,14 @@ std::vector<gpu::GpuPatchSeams> findPatchSeams(std::span<const Surface<double>> 
 
     const auto sameEdge = [&](const Item& a, const Item& b, bool reversed) {
         for (int k = 0; k < kEdgeSamples; ++k)
-            if (!near(a.points[static_cast<size_t>(k)], b.points[static_cast<size_t>(reversed ? kEdgeSamples - 1 - k : k)],
-                      tolerance))
+            if (!near(a.points[static_cast<size_t>(k)],
+                      b.points[static_cast<size_t>(reversed ? kEdgeSamples - 1 - k : k)], tolerance))
                 return false;
         return true;
     };
-    for (const std::vector<int>& group :
-         groupItems(edges, kEdgeSamples / 2, tolerance,
-                    [&](const Item& a, const Item& b) { return sameEdge(a, b, false) || sameEdge(a, b, true); })) {
+    for (const std::vector<int>&group : groupItems(edges, kEdgeSamples / 2, tolerance, [&](const Item&a, const Item&b) {
+             return sameEdge(a, b, false) || sameEdge(a, b, true);
+         })) {
         const Item& owner = edges[static_cast<size_t>(group.front())];
         for (size_t k = 1; k < group.size(); ++k) {
             const Item& e = edges[static_cast<size_t>(group[k])];
@@ -147,10 +139,12 @@ std::vector<gpu::GpuPatchSeams> findPatchSeams(std::span<const Surface<double>> 
         }
     }
     std::map<int, const Item*> cornerOwner;  // patch * 4 + corner: its group's owner
-    for (const std::vector<int>& group :
-         groupItems(corners, 0, tolerance, [&](const Item& a, const Item& b) { return near(a.points[0], b.points[0], tolerance); })) {
+    for (const std::vector<int>&group : groupItems(corners, 0, tolerance, [&](const Item&a, const Item&b) {
+             return near(a.points[0], b.points[0], tolerance);
+         })) {
         const Item& owner = corners[static_cast<size_t>(group.front())];
-        for (int k : group) cornerOwner[corners[static_cast<size_t>(k)].patch * 4 + corners[static_cast<size_t>(k)].index] = &owner;
+        for (int k : group)
+            cornerOwner[corners[static_cast<size_t>(k)].patch * 4 + corners[static_cast<size_t>(k)].index] = &owner;
         const gpu::GpuPatch& ownerPatch = patches[static_cast<size_t>(owner.patch)];
         const Span ownerSpan = spanOf(surfaces[static_cast<size_t>(ownerPatch.surface)], ownerPatch);
         for (size_t k = 1; k < group.size(); ++k) {
@@ -158,9 +152,10 @@ std::vector<gpu::GpuPatchSeams> findPatchSeams(std::span<const Surface<double>> 
             const gpu::GpuPatch& p = patches[static_cast<size_t>(c.patch)];
             const Span span = spanOf(surfaces[static_cast<size_t>(p.surface)], p);
             // The owner's surface at the same parameters computes the same bits already.
-            const bool sameParameters = p.surface == ownerPatch.surface &&
-                                        ((c.index >> 1) ? span.u1 : span.u0) == ((owner.index >> 1) ? ownerSpan.u1 : ownerSpan.u0) &&
-                                        ((c.index & 1) ? span.v1 : span.v0) == ((owner.index & 1) ? ownerSpan.v1 : ownerSpan.v0);
+            const bool sameParameters =
+                p.surface == ownerPatch.surface &&
+                ((c.index >> 1) ? span.u1 : span.u0) == ((owner.index >> 1) ? ownerSpan.u1 : ownerSpan.u0) &&
+                ((c.index & 1) ? span.v1 : span.v0) == ((owner.index & 1) ? ownerSpan.v1 : ownerSpan.v0);
             if (sameParameters) continue;
             gpu::GpuPatchSeams& seam = seams[static_cast<size_t>(c.patch)];
             seam.cornerPatch[c.index] = owner.patch;
@@ -173,7 +168,7 @@ std::vector<gpu::GpuPatchSeams> findPatchSeams(std::span<const Surface<double>> 
         const auto owner = cornerOwner.find(e.patch * 4 + 2 * int(start[0]) + int(start[1]));
         if (owner == cornerOwner.end()) continue;  // a single patch's corner: nothing else is there
         seams[static_cast<size_t>(e.patch)].edgePatch[e.index] = owner->second->patch;
-        seams[static_cast<size_t>(e.patch)].edgeMap[e.index] = kCollapsedEdge + owner->second->index;
+        seams[static_cast<size_t>(e.patch)].edgeMap[e.index] = gpu::kSeamCollapsedEdge + owner->second->index;
     }
     return seams;
 }

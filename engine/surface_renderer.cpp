@@ -72,10 +72,10 @@ void SurfaceRenderer::update(const FrameSettings& s, int slot) {
     if (capture_) {
         // Room for every vertex of every patch at the highest level, within the device's limit
         // (capturedRecords reports an overflow); the counter starts at 0.
-        const VkDeviceSize size = std::min<VkDeviceSize>(
-            kCaptureHeader + static_cast<VkDeviceSize>(model_.patchCount()) * (maxLevel + 1) * (maxLevel + 1) *
-                                 sizeof(gpu::GpuCapturedVertex),
-            context_.properties().limits.maxStorageBufferRange);
+        const VkDeviceSize size =
+            std::min<VkDeviceSize>(kCaptureHeader + static_cast<VkDeviceSize>(model_.patchCount()) * (maxLevel + 1) *
+                                                        (maxLevel + 1) * sizeof(gpu::GpuCapturedVertex),
+                                   context_.properties().limits.maxStorageBufferRange);
         if (captureBuffer_.size() != size) {
             captureBuffer_ = Buffer(context_, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Readback);
             frames_->bindStorage(captureBuffer_);
@@ -109,7 +109,8 @@ std::vector<gpu::GpuCapturedVertex> SurfaceRenderer::capturedRecords() const {
     uint32_t count = 0;
     captureBuffer_.download(0, std::as_writable_bytes(std::span(&count, 1)));
     const size_t capacity = (captureBuffer_.size() - kCaptureHeader) / sizeof(gpu::GpuCapturedVertex);
-    if (count > capacity) throw std::runtime_error("the vertex capture overflowed its buffer (" + std::to_string(count) +
+    if (count > capacity)
+        throw std::runtime_error("the vertex capture overflowed its buffer (" + std::to_string(count) +
                                  " vertices, room for " + std::to_string(capacity) + ")");
     std::vector<gpu::GpuCapturedVertex> out(count);
     captureBuffer_.download(kCaptureHeader, std::as_writable_bytes(std::span(out)));

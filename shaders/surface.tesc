@@ -61,7 +61,7 @@ void main() {
         vec3 screen[12];
         for (int k = 0; k < 12; ++k) {
             int e = k / 3, map = seams[patchIndex[0]].edgeMap[e];
-            int owner = map < 8 ? seams[patchIndex[0]].edgePatch[e] : -1;  // a collapsed edge's own length: 0
+            int owner = map < kSeamCollapsedEdge ? seams[patchIndex[0]].edgePatch[e] : -1;  // collapsed: its own length, 0
             GpuPatch q = patches[owner >= 0 ? owner : patchIndex[0]];
             int edge = owner >= 0 ? map & 3 : e;
             GpuSurface qs = surfaces[q.surface];

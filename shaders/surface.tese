@@ -45,7 +45,7 @@ void positionSource(int patchIndex, vec2 t, out int source, out vec2 sourceT) {
         if (seams[patchIndex].edgePatch[e] >= 0) {
             float c = uEdge ? t.y : t.x;
             source = seams[patchIndex].edgePatch[e];
-            sourceT = map >= 8 ? vec2(float((map - 8) >> 1), float(map & 1))  // a collapsed edge: a corner
+            sourceT = map >= kSeamCollapsedEdge ? vec2(float((map - kSeamCollapsedEdge) >> 1), float(map & 1))  // a corner
                                : edgeCoordinates(map & 3, map >= 4 ? 1.0 - c : c);
         }
     }

@@ -1,5 +1,7 @@
 #include "core/model/shared_points.h"
 
+#include "core/util/disjoint_sets.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -12,15 +14,6 @@ struct StoredPoint {
     glm::dvec3 position;
     double weight;
 };
-
-int findRoot(std::vector<int>& parent, int i) {
-    while (parent[static_cast<size_t>(i)] != i) {
-        int& up = parent[static_cast<size_t>(i)];
-        up = parent[static_cast<size_t>(up)];  // path halving
-        i = up;
-    }
-    return i;
-}
 
 }  // namespace
 
@@ -49,33 +42,22 @@ SharedPoints SharedPoints::find(const SurfaceModel* surfaces, const CurveModel* 
     for (const StoredPoint& p : stored) lo = glm::min(lo, p.position), hi = glm::max(hi, p.position);
     const double tolerance = stored.empty() ? 0.0 : relativeTolerance * glm::length(hi - lo);
 
-    // Sweep in x order; union every pair closer than the tolerance (Chebyshev distance) whose
-    // weights agree. Shared boundaries hold few copies, so the window stays small.
-    std::vector<int> order(stored.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](int a, int b) {
-        return stored[static_cast<size_t>(a)].position.x < stored[static_cast<size_t>(b)].position.x;
-    });
-    std::vector<int> parent(stored.size());
-    std::iota(parent.begin(), parent.end(), 0);
-    for (size_t a = 0; a < order.size(); ++a) {
-        const StoredPoint& p = stored[static_cast<size_t>(order[a])];
-        for (size_t b = a + 1; b < order.size(); ++b) {
-            const StoredPoint& q = stored[static_cast<size_t>(order[b])];
-            if (q.position.x - p.position.x > tolerance) break;
+    // Every pair closer than the tolerance (Chebyshev distance) whose weights agree is one point.
+    DisjointSets sets = joinNear(
+        stored.size(), [&](int i) { return stored[static_cast<size_t>(i)].position.x; }, tolerance,
+        [&](int a, int b) {
+            const StoredPoint &p = stored[static_cast<size_t>(a)], &q = stored[static_cast<size_t>(b)];
             const glm::dvec3 d = glm::abs(q.position - p.position);
-            if (std::max(d.y, d.z) > tolerance) continue;
-            if (std::abs(q.weight - p.weight) > relativeTolerance * std::max(p.weight, q.weight)) continue;
-            parent[static_cast<size_t>(findRoot(parent, order[a]))] = findRoot(parent, order[b]);
-        }
-    }
+            return std::max(d.y, d.z) <= tolerance &&
+                   std::abs(q.weight - p.weight) <= relativeTolerance * std::max(p.weight, q.weight);
+        });
 
     // Number logical points in order of their first stored copy, so surfaces come first.
     std::vector<int> logicalOfRoot(stored.size(), -1);
     out.logicalOf_.resize(stored.size());
     int logicalCount = 0;
     for (size_t i = 0; i < stored.size(); ++i) {
-        int& l = logicalOfRoot[static_cast<size_t>(findRoot(parent, static_cast<int>(i)))];
+        int& l = logicalOfRoot[static_cast<size_t>(sets.find(static_cast<int>(i)))];
         if (l < 0) l = logicalCount++;
         out.logicalOf_[i] = l;
     }

@@ -82,12 +82,14 @@ SeamCheck checkSeams(const std::vector<Surface<double>>& surfaces, const std::ve
         hi = glm::max(hi, boundary.back().point);
     }
     const double tolerance = 1e-9 * glm::length(hi - lo);
-    std::sort(boundary.begin(), boundary.end(), [](const Boundary& a, const Boundary& b) { return a.point.x < b.point.x; });
+    std::sort(boundary.begin(), boundary.end(),
+              [](const Boundary& a, const Boundary& b) { return a.point.x < b.point.x; });
     SeamCheck check;
     for (size_t a = 0; a < boundary.size(); ++a)
         for (size_t b = a + 1; b < boundary.size() && boundary[b].point.x - boundary[a].point.x <= tolerance; ++b) {
             const size_t i = boundary[a].index, j = boundary[b].index;
-            if (samples[i].surface == samples[j].surface || glm::length(boundary[a].point - boundary[b].point) > tolerance)
+            if (samples[i].surface == samples[j].surface ||
+                glm::length(boundary[a].point - boundary[b].point) > tolerance)
                 continue;
             ++check.pairs;
             const glm::vec4 &p = vertices[i].position, &q = vertices[j].position;

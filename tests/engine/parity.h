@@ -31,7 +31,7 @@ Parity compareWithReference(const std::vector<Surface<double>>& surfaces, const 
 struct SeamCheck {
     int pairs = 0;
     int differing = 0;
-    double largestGap = 0;  // between the positions of a differing pair
+    double largestGap = 0;                                  // between the positions of a differing pair
     std::vector<std::pair<size_t, size_t>> firstDiffering;  // up to 4 of them
 };
 SeamCheck checkSeams(const std::vector<Surface<double>>& surfaces, const std::vector<SurfaceSample>& samples,

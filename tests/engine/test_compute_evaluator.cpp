@@ -21,7 +21,8 @@ test::Parity compare(const std::vector<Surface<double>>& surfaces, const Compute
 
 }  // namespace
 
-TEST_CASE("compute evaluation matches the CPU double reference on a grid of about 65 x 65", "[engine][compute-evaluator]") {
+TEST_CASE("compute evaluation matches the CPU double reference on a grid of about 65 x 65",
+          "[engine][compute-evaluator]") {
     auto context = test::gpuTestContext();
     const auto surfaces = test::sheetModel();
     auto model = GpuModel::create(*context, surfaces);
@@ -107,8 +108,7 @@ TEST_CASE("the GPU model refuses what it cannot hold", "[engine][gpu-model]") {
     surfaces[1].at(0, 0).w = 1;
     auto model = GpuModel::create(*context, surfaces);
     REQUIRE(model.ok());
-    CHECK(ComputeEvaluator::create(*context, **model, 1).error().message.find("outside 2..1024") !=
-          std::string::npos);
+    CHECK(ComputeEvaluator::create(*context, **model, 1).error().message.find("outside 2..1024") != std::string::npos);
     const std::vector<Vec4<double>> two(2, Vec4<double>(0, 0, 0, 1));
     CHECK((*model)->updateControlPoints(9, 0, two).message() == "surface 9 does not exist");
     CHECK(

@@ -43,22 +43,23 @@ TEST_CASE("the tessellation path meets bitwise along every seam between surfaces
     auto context = test::gpuTestContext();
     const auto surfaces = genericFace();
     test::CaptureRig rig(*context, surfaces);
-    for (const Tessellation tessellation : {Tessellation{1, 16, 64}, Tessellation{5, 16, 64}, Tessellation{0, 6, 12},
-                                            Tessellation{0, 2, 16}}) {
+    for (const Tessellation tessellation :
+         {Tessellation{1, 16, 64}, Tessellation{5, 16, 64}, Tessellation{0, 6, 12}, Tessellation{0, 2, 16}}) {
         rig.render(tessellation);
         const auto records = rig.renderer->capturedRecords();
         std::vector<gpu::GpuVertex> vertices;
         for (const auto& r : records) vertices.push_back({r.position, r.normal});
         const auto samples = samplesOf(surfaces, *rig.model, records);
         const test::SeamCheck seams = test::checkSeams(surfaces, samples, vertices);
-        INFO("level " << tessellation.fixedLevel << ", adaptive target " << tessellation.targetEdgePixels << " px: "
-                      << records.size() << " vertices, " << seams.pairs << " pairs on seams, " << seams.differing
-                      << " differ (by up to " << seams.largestGap << " cm)");
+        INFO("level " << tessellation.fixedLevel << ", adaptive target " << tessellation.targetEdgePixels
+                      << " px: " << records.size() << " vertices, " << seams.pairs << " pairs on seams, "
+                      << seams.differing << " differ (by up to " << seams.largestGap << " cm)");
         CHECK(seams.pairs > 2000);
         for (auto [i, j] : seams.firstDiffering)
             for (size_t k : {i, j})
-                UNSCOPED_INFO("differs: patch " << records[k].coordinates.z << " at (" << records[k].coordinates.x << ", "
-                                                << records[k].coordinates.y << ") of surface " << samples[k].surface);
+                UNSCOPED_INFO("differs: patch " << records[k].coordinates.z << " at (" << records[k].coordinates.x
+                                                << ", " << records[k].coordinates.y << ") of surface "
+                                                << samples[k].surface);
         CHECK(seams.differing == 0);
         // Still the surfaces the CPU evaluates (positions; normals are the parity tests' concern).
         CHECK(test::compareWithReference(surfaces, samples, vertices).maxPositionError <= 2e-6);
@@ -83,7 +84,8 @@ TEST_CASE("the compute path meets bitwise along every seam between surfaces", "[
         CHECK(seams.pairs > 20 * grid);
         for (auto [i, j] : seams.firstDiffering)
             for (size_t k : {i, j})
-                UNSCOPED_INFO("differs: surface " << samples[k].surface << " at (" << samples[k].u << ", " << samples[k].v << ")");
+                UNSCOPED_INFO("differs: surface " << samples[k].surface << " at (" << samples[k].u << ", "
+                                                  << samples[k].v << ")");
         CHECK(seams.differing == 0);
         CHECK(test::compareWithReference(surfaces, samples, vertices).maxPositionError <= 2e-6);
     }

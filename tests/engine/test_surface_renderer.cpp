@@ -9,7 +9,6 @@
 
 using namespace mf;
 
-
 TEST_CASE("the evaluation stage matches the CPU double reference", "[engine][surface-renderer]") {
     auto context = test::gpuTestContext();
     const auto surfaces = test::sheetModel();
