@@ -95,12 +95,14 @@ struct ScanConfig {
     // dim and bright faces are treated alike) and at least minValley grey levels (ours).
     double relativeValley = 0.18;
     int minValley = 10;
+    // A second binarisation, relative to the neighbourhood (ours, fourth round): at least localValley
+    // times the deepest valley within localWindow face widths. The eyes are among the darkest small
+    // features of their face, whatever the light: a dim or shadowed face gives eye blocks here that
+    // the 18 % rule misses, and on a contrasted face the eyes come out apart from brows and lids.
+    // Blocks of both binarisations are paired (0 = off).
+    double localValley = 0.6;
+    double localWindow = 1.0;
     double nearSkinFraction = 0.25;  // blocks count only within this x face width of skin pixels
-    // Eye candidates: local maxima of the valley image smoothed with peakSigma x face width, at
-    // least peakSpacing x face width apart (peaks = true), or the document's blocks' centroids.
-    bool peaks = false;
-    double peakSigma = 0.04;
-    double peakSpacing = 0.1;
     double minBlockArea = 0.004;     // rule 2's area bounds against the face area canonicalFaceWidth^2
     double maxBlockArea = 0.1;
     // Verification in the eye-normalised face (eye distance eyeDistance px, eyes on one row):
@@ -125,6 +127,12 @@ struct ScanConfig {
     double featureDepth = 0.4;
     double maxFeatureDepth = 3.5;
     double featureScale = 1.2;
+    // Parts of a face (ranking.h, fourth round): a face whose box lies mostly (maxContainment) in a
+    // face with an eye distance at least partScale times its own is dropped. The dark pairs inside a
+    // face span at most about 0.8 of its eye distance (nostrils 0.4-0.5, the inner rims of spectacles
+    // or the inner eye corners 0.6-0.7), so the face's is at least 1.25 times theirs, while two finds
+    // of the same pair (at another level or threshold) differ by a few per cent (0 = off).
+    double partScale = 1.25;
 };
 
 // The face box around the eye pair, eq. 4.12's distances d1..d4 as multiples of the eye distance.

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numbers>
 
 namespace mf::detect {
@@ -22,49 +23,98 @@ int scaledRadius(int r, double width, const EyeConfig& eyes) {
     return std::max(1, static_cast<int>(std::lround(r * width / eyes.canonicalWidth)));
 }
 
-// Valley blocks at one pyramid level (faces scan.canonicalFaceWidth wide): eq. 4.7, binarisation,
-// closing, rule 2's area and rule 3's eccentricity, near skin only.
-std::vector<Block> levelBlocks(const cv::Mat& grey, const cv::Mat& skin, const DetectorConfig& config, cv::Mat* debug) {
+// Images of one pyramid level, each a view of a buffer that only grows (to the first, largest level
+// of the largest photo seen): the scan allocates no image per level or threshold. Fresh
+// multi-megabyte buffers cost a page fault per 4 KiB, about 40 % of the CPU time per photo here.
+struct LevelImages {
+    cv::Mat grey, skin, closed, valley, nearSkin, candidates, threshold, binary, blocks, scratch;
+
+    void resize(cv::Size size) {
+        cv::Mat* images[] = {&grey, &skin, &closed, &valley, &nearSkin, &candidates, &threshold, &binary, &blocks,
+                             &scratch};
+        for (size_t i = 0; i < std::size(images); ++i) view(storage[i], *images[i], size);
+    }
+
+private:
+    static void view(cv::Mat& storage, cv::Mat& image, cv::Size size) {
+        if (storage.cols < size.width || storage.rows < size.height)
+            storage.create(std::max(storage.rows, size.height), std::max(storage.cols, size.width), CV_8U);
+        image = storage(cv::Rect({0, 0}, size));
+    }
+    cv::Mat storage[10];
+};
+
+// The blocks of one binarised valley image (images.binary): closing, rule 2's area and rule 3's
+// eccentricity; a block already found by the other binarisation (same place, similar size) is not
+// added again.
+void addBlocks(LevelImages& images, const DetectorConfig& config, std::vector<Block>& blocks, cv::Mat* debug) {
     const ScanConfig& scan = config.scan;
     const double width = scan.canonicalFaceWidth;
-    cv::Mat closed;
-    const cv::Mat valley = valleyImage(grey, scaledRadius(config.eyes.valleyCloseRadius, width, config.eyes), closed);
-    cv::Mat relative;
-    closed.convertTo(relative, CV_8U, scan.relativeValley);
-    cv::Mat binary = (valley >= relative) & (valley >= scan.minValley);
-    cv::Mat nearSkin;
+    closeWithDisk(images.binary, scaledRadius(config.eyes.blockCloseRadius, width, config.eyes), images.blocks,
+                  images.scratch);
+    if (debug) *debug |= images.blocks;
+    // A block's pixels are its outer contour drawn filled, AND the blocks image (so holes stay
+    // out): the components of connected-component labelling, which took a quarter of the scan's
+    // time, except that a block lying in another's hole (rare) also counts for the outer one.
+    std::vector<std::vector<cv::Point>> contours;
+    std::vector<cv::Vec4i> hierarchy;
+    cv::findContours(images.blocks, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
+    const double faceArea = width * width;
+    const size_t known = blocks.size();
+    cv::Mat mask;
+    for (size_t i = 0; i < contours.size(); ++i) {
+        if (hierarchy[i][3] >= 0) continue;  // the border of a hole
+        const cv::Rect b = cv::boundingRect(contours[i]);
+        if (b.area() < scan.minBlockArea * faceArea) continue;  // rule 2 (a block is no more pixels than its box)
+        mask.create(b.size(), CV_8U);
+        mask.setTo(0);
+        cv::drawContours(mask, contours, static_cast<int>(i), 255, cv::FILLED, cv::LINE_8, cv::noArray(), 0, -b.tl());
+        cv::bitwise_and(mask, images.blocks(b), mask);
+        const cv::Moments m = cv::moments(mask, true);
+        const double size = m.m00;
+        if (size < scan.minBlockArea * faceArea || size > scan.maxBlockArea * faceArea) continue;  // rule 2
+        if (eccentricity(m) > config.eyes.maxEccentricity) continue;  // rule 3
+        const cv::Point2f centre(static_cast<float>(b.x + m.m10 / m.m00), static_cast<float>(b.y + m.m01 / m.m00));
+        const auto end = blocks.begin() + static_cast<std::ptrdiff_t>(known);
+        const bool seen = std::any_of(blocks.begin(), end, [&](const Block& o) {
+            return cv::norm(o.centre - centre) < 1.0 && std::min(o.area, size) > 0.8 * std::max(o.area, size);
+        });
+        const Block block{centre, size};
+        if (!seen) blocks.push_back(block);
+    }
+}
+
+// Valley blocks at one pyramid level (faces scan.canonicalFaceWidth wide; images.grey and .skin
+// filled): eq. 4.7, binarised relative to the closing (relativeValley) and to the neighbourhood
+// (localValley), near skin only.
+std::vector<Block> levelBlocks(LevelImages& images, const DetectorConfig& config, cv::Mat* debug) {
+    const ScanConfig& scan = config.scan;
+    const double width = scan.canonicalFaceWidth;
+    closeWithDisk(images.grey, scaledRadius(config.eyes.valleyCloseRadius, width, config.eyes), images.closed,
+                  images.scratch);
+    cv::subtract(images.closed, images.grey, images.valley);  // eq. 4.7 (saturating: closing never darkens)
     const int near = std::max(1, static_cast<int>(std::lround(scan.nearSkinFraction * width)));
-    cv::dilate(skin, nearSkin, cv::getStructuringElement(cv::MORPH_RECT, {2 * near + 1, 2 * near + 1}));
-    binary &= nearSkin;
-    binary = closeWithDisk(binary, scaledRadius(config.eyes.blockCloseRadius, width, config.eyes));
-    if (debug) *debug = binary;
+    const int border = cv::BORDER_CONSTANT | cv::BORDER_ISOLATED;  // views: the parent's other pixels are not ours
+    const cv::Scalar outside = cv::morphologyDefaultBorderValue();
+    cv::dilate(images.skin, images.nearSkin, cv::getStructuringElement(cv::MORPH_RECT, {2 * near + 1, 2 * near + 1}),
+               {-1, -1}, 1, border, outside);
+    cv::compare(images.valley, scan.minValley, images.candidates, cv::CMP_GE);
+    cv::bitwise_and(images.candidates, images.nearSkin, images.candidates);
+    if (debug) *debug = cv::Mat::zeros(images.grey.size(), CV_8U);
 
     std::vector<Block> blocks;
-    if (scan.peaks) {
-        // Local maxima of the smoothed valley image inside the binarised blocks: one per eye even
-        // where the binarisation joins an eye with its brow or a spectacle frame.
-        cv::Mat smooth, widest;
-        cv::GaussianBlur(valley, smooth, {0, 0}, scan.peakSigma * width);
-        const int r = std::max(1, static_cast<int>(std::lround(scan.peakSpacing * width)));
-        cv::dilate(smooth, widest, cv::getStructuringElement(cv::MORPH_RECT, {2 * r + 1, 2 * r + 1}));
-        const cv::Mat peaks = (smooth >= widest) & binary & (smooth > 0);
-        std::vector<cv::Point> points;
-        cv::findNonZero(peaks, points);
-        for (cv::Point p : points) blocks.push_back({cv::Point2f(p), 1.0});
-        std::sort(blocks.begin(), blocks.end(), [](const Block& a, const Block& b) { return a.centre.x < b.centre.x; });
-        return blocks;
-    }
-    cv::Mat labels, stats, centroids;
-    const int count = cv::connectedComponentsWithStats(binary, labels, stats, centroids, 8, CV_32S);
-    const double faceArea = width * width;
-    for (int i = 1; i < count; ++i) {
-        const double area = stats.at<int>(i, cv::CC_STAT_AREA);
-        if (area < scan.minBlockArea * faceArea || area > scan.maxBlockArea * faceArea) continue;  // rule 2
-        const cv::Rect b(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
-                         stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
-        const cv::Moments m = cv::moments(labels(b) == i, true);
-        if (eccentricity(m) > config.eyes.maxEccentricity) continue;  // rule 3
-        blocks.push_back({{b.x + static_cast<float>(m.m10 / m.m00), b.y + static_cast<float>(m.m01 / m.m00)}, area});
+    images.closed.convertTo(images.threshold, CV_8U, scan.relativeValley);
+    cv::compare(images.valley, images.threshold, images.binary, cv::CMP_GE);
+    cv::bitwise_and(images.binary, images.candidates, images.binary);
+    addBlocks(images, config, blocks, debug);
+    if (scan.localValley > 0.0) {
+        const int half = static_cast<int>(std::lround(0.5 * scan.localWindow * width));
+        const cv::Mat window = cv::getStructuringElement(cv::MORPH_RECT, {2 * half + 1, 2 * half + 1});
+        cv::dilate(images.valley, images.threshold, window, {-1, -1}, 1, border, outside);  // deepest valley around
+        images.threshold.convertTo(images.threshold, CV_8U, scan.localValley);
+        cv::compare(images.valley, images.threshold, images.binary, cv::CMP_GE);
+        cv::bitwise_and(images.binary, images.candidates, images.binary);
+        addBlocks(images, config, blocks, debug);
     }
     std::sort(blocks.begin(), blocks.end(), [](const Block& a, const Block& b) { return a.centre.x < b.centre.x; });
     return blocks;
@@ -81,13 +131,18 @@ std::vector<Face> scanFaces(const cv::Mat& grey, const cv::Mat& skin, const Dete
     const double maxTilt = std::tan(eyes.maxTiltDegrees * std::numbers::pi / 180.0);
     const double step = std::max(1.05, scan.scaleStep);
     const double largest = std::min(grey.cols, grey.rows);
+    // Kept between calls (per thread): the next photo of a similar size reuses the touched pages.
+    thread_local LevelImages images;
     for (double faceWidth = std::max(4.0, scan.minFaceWidth); faceWidth <= largest; faceWidth *= step) {
         const double scale = width / faceWidth;
-        cv::Mat g, s;
-        cv::resize(grey, g, {}, scale, scale, scale < 1.0 ? cv::INTER_AREA : cv::INTER_LINEAR);
-        cv::resize(skin, s, g.size(), 0, 0, cv::INTER_NEAREST);
+        // The size cv::resize computes for these factors, so that it writes into the views.
+        images.resize({cvRound(grey.cols * scale), cvRound(grey.rows * scale)});
+        const cv::Mat& g = images.grey;
+        const cv::Mat& s = images.skin;
+        cv::resize(grey, images.grey, {}, scale, scale, scale < 1.0 ? cv::INTER_AREA : cv::INTER_LINEAR);
+        cv::resize(skin, images.skin, images.skin.size(), 0, 0, cv::INTER_NEAREST);
         cv::Mat levelDebug;
-        const std::vector<Block> blocks = levelBlocks(g, s, config, debug ? &levelDebug : nullptr);
+        const std::vector<Block> blocks = levelBlocks(images, config, debug ? &levelDebug : nullptr);
         if (debug) {
             cv::resize(levelDebug, levelDebug, grey.size(), 0, 0, cv::INTER_NEAREST);
             debug->blocks |= levelDebug;

@@ -15,41 +15,21 @@ cv::Mat disk(int radius) {
     return cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * radius + 1, 2 * radius + 1});
 }
 
-namespace {
-
-// The centred rectangles whose union is disk(radius): for each distinct row half-width w, the
-// rectangle (2w + 1) wide and as tall as the rows at least w wide.
-std::vector<cv::Mat> diskRectangles(int radius) {
-    const cv::Mat d = disk(radius);
-    std::vector<cv::Mat> rects;
-    int lastWidth = -1;
-    for (int y = 0; y <= radius; ++y) {  // from the disk's top row to its centre: widths grow
-        const int width = cv::countNonZero(d.row(y));
-        if (width == lastWidth) continue;
-        // Rows y .. 2 radius - y are all at least this wide (the disk is convex and symmetric).
-        rects.push_back(cv::getStructuringElement(cv::MORPH_RECT, {width, 2 * (radius - y) + 1}));
-        lastWidth = width;
+void closeWithDisk(const cv::Mat& image, int radius, cv::Mat& closed, cv::Mat& scratch) {
+    if (radius <= 0) {
+        image.copyTo(closed);
+        return;
     }
-    return rects;
+    // BORDER_ISOLATED: a view's neighbours in its parent buffer are not image pixels.
+    const int border = cv::BORDER_CONSTANT | cv::BORDER_ISOLATED;
+    const cv::Mat kernel = disk(radius);
+    cv::dilate(image, scratch, kernel, {-1, -1}, 1, border, cv::morphologyDefaultBorderValue());
+    cv::erode(scratch, closed, kernel, {-1, -1}, 1, border, cv::morphologyDefaultBorderValue());
 }
 
-}  // namespace
-
 cv::Mat closeWithDisk(const cv::Mat& image, int radius) {
-    if (radius <= 0) return image.clone();
-    const std::vector<cv::Mat> rects = diskRectangles(radius);
-    cv::Mat dilated, part;
-    for (const cv::Mat& r : rects) {
-        cv::dilate(image, part, r);
-        if (dilated.empty()) dilated = part.clone();
-        else dilated = cv::max(dilated, part);
-    }
-    cv::Mat closed;
-    for (const cv::Mat& r : rects) {
-        cv::erode(dilated, part, r);
-        if (closed.empty()) closed = part.clone();
-        else closed = cv::min(closed, part);
-    }
+    cv::Mat closed(image.size(), image.type()), scratch(image.size(), image.type());
+    closeWithDisk(image, radius, closed, scratch);
     return closed;
 }
 

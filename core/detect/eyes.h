@@ -19,9 +19,13 @@ cv::Mat valleyImage(const cv::Mat& grey, int radius, cv::Mat& closed);
 // A round structuring element of the given radius (the document's "disk").
 cv::Mat disk(int radius);
 
-// Closing with disk(radius), exactly, but faster: the disk is the union of centred rectangles (one
-// per distinct row width), so dilation = max and erosion = min of separable rectangle filters.
+// Closing with disk(radius), the document's closing. (The third round's decomposition of the disk
+// into separable rectangles measured 1.1-6x slower than OpenCV's own filter for radii 1-5, the
+// radii used, on this machine's OpenCV 4.6; the fourth round dropped it.)
 cv::Mat closeWithDisk(const cv::Mat& image, int radius);
+// The same into `closed`, with `scratch`: both of image's size and type already (e.g. views of
+// larger buffers), so that nothing is allocated (DESIGN.md convention 3).
+void closeWithDisk(const cv::Mat& image, int radius, cv::Mat& closed, cv::Mat& scratch);
 
 // Eccentricity of the ellipse with the same second moments as a region (eq. 4.8's e(S)).
 double eccentricity(const cv::Moments& m);

@@ -101,20 +101,6 @@ FaceEvidence measureFace(const cv::Mat& grey, const cv::Mat& skin, cv::Point2f l
     double darkest = 0.0;
     cv::minMaxLoc(rows, &darkest);
     e.mouthRatio = ratio(darkest, meanIn(face, noseBand));
-
-    // Mirror symmetry about the vertical line between the eyes, from the brows to the mouth.
-    const int half = cvRound(0.8 * d), cx = cvRound(0.5 * (l.x + r.x));
-    const cv::Rect leftHalf(cx - half, cvRound(l.y - 0.4 * d), half, cvRound(1.8 * d));
-    const cv::Rect rightHalf(cx, leftHalf.y, half, leftHalf.height);
-    const cv::Rect all(0, 0, size.width, size.height);
-    if ((leftHalf & all) == leftHalf && (rightHalf & all) == rightHalf) {
-        cv::Mat a, b, flipped, result;
-        face(leftHalf).convertTo(a, CV_32F);
-        face(rightHalf).convertTo(b, CV_32F);
-        cv::flip(b, flipped, 1);
-        cv::matchTemplate(a, flipped, result, cv::TM_CCOEFF_NORMED);
-        e.symmetry = result.at<float>(0, 0);
-    }
     return e;
 }
 

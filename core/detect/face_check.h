@@ -16,7 +16,6 @@ struct FaceEvidence {
     double eyeCheekRatio = 1.0;   // mean eye grey / cheek grey (the darker of the two eyes' ratios)
     double bridgeSkin = 0.0;      // skin fraction of the nose bridge between the eyes
     double mouthRatio = 1.0;      // darkest row of the mouth band / mean grey of nose and cheeks
-    double symmetry = 0.0;        // correlation of the face (eyes to mouth) with its mirror image
     bool inside = false;          // the eye-and-cheek area lies inside the image
 };
 

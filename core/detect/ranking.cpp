@@ -20,6 +20,12 @@ bool isUnderFace(const Face& lower, const Face& upper, const ScanConfig& scan, c
     return true;
 }
 
+bool isPartOf(const Face& inner, const Face& outer, const ScanConfig& scan) {
+    const cv::Rect2d a = inner.boundingBox();
+    return cv::norm(outer.rightEye - outer.leftEye) >= scan.partScale * cv::norm(inner.rightEye - inner.leftEye) &&
+           (a & outer.boundingBox()).area() > scan.maxContainment * a.area();
+}
+
 std::vector<Face> rankFaces(std::vector<Face> faces, const DetectorConfig& config) {
     const ScanConfig& scan = config.scan;
     if (scan.enabled) {
@@ -33,6 +39,17 @@ std::vector<Face> rankFaces(std::vector<Face> faces, const DetectorConfig& confi
                              [&](const Face& o) { return &o != &f && isUnderFace(f, o, scan, config.box); }))
                 upper.push_back(f);
         faces = std::move(upper);
+    }
+    if (scan.enabled && scan.partScale > 0.0) {
+        // Dark pairs inside a face (between spectacle rims, a lid and a brow, an eye and a nostril)
+        // pass the check at their own scale and may outscore it; a face contains no smaller face,
+        // so they go, whatever they score.
+        std::vector<Face> wholes;
+        for (const Face& f : faces) {
+            const auto contains = [&](const Face& o) { return &o != &f && isPartOf(f, o, scan); };
+            if (std::none_of(faces.begin(), faces.end(), contains)) wholes.push_back(f);
+        }
+        faces = std::move(wholes);
     }
     const double maxContainment = scan.enabled ? scan.maxContainment : 1.0;
     std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) { return a.score > b.score; });

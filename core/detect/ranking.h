@@ -16,9 +16,14 @@ namespace mf::detect {
 // box's width, and lower's eye distance is at most featureScale times upper's.
 bool isUnderFace(const Face& lower, const Face& upper, const ScanConfig& scan, const FaceBoxConfig& box);
 
-// Drops faces under another face (scan on only), then keeps the better-scoring of faces whose boxes
-// overlap by more than duplicateIoU or share more than ScanConfig::maxContainment of the smaller box
-// (with the scan off, the document's search alone, only the IoU rule applies, as before).
+// Whether `inner` is a part of `outer` (ScanConfig::partScale): more than maxContainment of inner's box
+// lies in outer's, and outer's eye distance is at least partScale times inner's.
+bool isPartOf(const Face& inner, const Face& outer, const ScanConfig& scan);
+
+// Drops faces under another face and parts of another face (scan on only), then keeps the
+// better-scoring of faces whose boxes overlap by more than duplicateIoU or share more than
+// ScanConfig::maxContainment of the smaller box (with the scan off, the document's search alone,
+// only the IoU rule applies, as before).
 std::vector<Face> rankFaces(std::vector<Face> faces, const DetectorConfig& config);
 
 }  // namespace mf::detect

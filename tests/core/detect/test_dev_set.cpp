@@ -40,9 +40,9 @@ TEST_CASE("faces-dev: detection figures against the Haar baseline", "[detect][de
                  << viola.faces << " FP " << viola.falsePositives);
     CHECK(mine.images == 12);
     CHECK(mine.faces == 28);
-    // Measured: 20/28 hits, 3 false positives (README; the document's search alone: 6/28, 1). The
+    // Measured: 22/28 hits, 2 false positives (README; the document's search alone: 6/28, 1). The
     // false-positive target of issue 6 (<= Haar's 3) is met, the detection-rate target is not.
-    CHECK(mine.hits >= 19);
+    CHECK(mine.hits >= 21);
     CHECK(mine.falsePositives <= 3);
     // The scoring reproduces faces-dev/BASELINE.md for the Haar cascade (24/28, 3 false positives).
     CHECK(viola.hits == 24);

@@ -18,6 +18,49 @@ TEST_CASE("closeWithDisk equals the closing with the document's disk", "[detect]
     }
 }
 
+TEST_CASE("closeWithDisk into views of larger buffers equals the allocating closing", "[detect][scan]") {
+    cv::Mat image(40, 50, CV_8U);
+    cv::randu(image, 0, 256);
+    cv::Mat big[2];
+    for (cv::Mat& b : big) b = cv::Mat(64, 80, CV_8U, cv::Scalar(7));
+    const cv::Rect view(0, 0, image.cols, image.rows);
+    for (int radius : {0, 1, 2, 5}) {
+        cv::Mat closed = big[0](view), scratch = big[1](view);
+        closeWithDisk(image, radius, closed, scratch);
+        CHECK(closed.data == big[0].data);  // written in place, not reallocated
+        CHECK(cv::norm(closed, closeWithDisk(image, radius), cv::NORM_INF) == 0.0);
+    }
+}
+
+namespace {
+
+// A dim face: eyes only 14 % darker than the skin (grey 129 on 150), the mouth 17 % (125), so that
+// the 18 % rule (ScanConfig::relativeValley) finds no block at all.
+cv::Mat dimFace(cv::Mat& skin) {
+    cv::Mat grey(300, 300, CV_8U, cv::Scalar(100));
+    skin = cv::Mat::zeros(grey.size(), CV_8U);
+    cv::ellipse(grey, {150, 160}, {60, 80}, 0, 0, 360, 150, cv::FILLED);
+    cv::ellipse(skin, {150, 160}, {60, 80}, 0, 0, 360, 255, cv::FILLED);
+    for (int x : {125, 175}) cv::ellipse(grey, {x, 140}, {10, 8}, 0, 0, 360, 129, cv::FILLED);
+    cv::ellipse(grey, {150, 200}, {18, 5}, 0, 0, 360, 125, cv::FILLED);
+    return grey;
+}
+
+}  // namespace
+
+TEST_CASE("scanFaces: the local valley rule finds the eyes of a dim face that the 18 % rule misses", "[detect][scan]") {
+    cv::Mat skin;
+    const cv::Mat grey = dimFace(skin);
+    DetectorConfig config;
+    config.scan.localValley = 0.0;
+    CHECK(scanFaces(grey, skin, config).empty());
+    config.scan.localValley = DetectorConfig{}.scan.localValley;
+    const std::vector<Face> faces = scanFaces(grey, skin, config);
+    REQUIRE(faces.size() == 1);
+    CHECK(cv::norm(faces[0].leftEye - cv::Point2f(125, 140)) < 3.0);
+    CHECK(cv::norm(faces[0].rightEye - cv::Point2f(175, 140)) < 3.0);
+}
+
 TEST_CASE("scanFaces finds the synthetic face at several sizes", "[detect][scan]") {
     const test::SyntheticFace face = test::makeSyntheticFace();
     for (double scale : {0.5, 1.0, 2.0}) {

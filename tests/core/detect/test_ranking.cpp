@@ -48,3 +48,20 @@ TEST_CASE("rankFaces: of overlapping boxes the better score wins", "[detect][ran
     REQUIRE(kept.size() == 1);
     CHECK(kept[0].score == 0.9);
 }
+
+TEST_CASE("rankFaces drops a pair inside a larger face even when it scores higher", "[detect][ranking]") {
+    DetectorConfig config;
+    const Face whole = face(100, 100, 24, 0.5);
+    const Face rims = face(108, 101, 10, 1.5);  // a pair between spectacle rims, on the eye line
+    const Face level = face(99, 99, 26, 0.7);   // the same pair at the next pyramid level
+    CHECK(isPartOf(rims, whole, config.scan));
+    CHECK_FALSE(isPartOf(whole, rims, config.scan));
+    CHECK_FALSE(isPartOf(level, whole, config.scan));  // 26 / 24 < 1.25: resolved by score below
+    const std::vector<Face> kept = rankFaces({whole, rims, level}, config);
+    REQUIRE(kept.size() == 1);
+    CHECK(kept[0].score == 0.7);
+    config.scan.partScale = 0.0;  // off: the better-scoring part wins the overlap
+    const std::vector<Face> byScore = rankFaces({whole, rims}, config);
+    REQUIRE(byScore.size() == 1);
+    CHECK(byScore[0].score == 1.5);
+}
