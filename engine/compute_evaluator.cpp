@@ -2,6 +2,7 @@
 
 #include "engine/vk/check.h"
 
+#include <algorithm>
 #include <cstdint>
 
 #include "shaders/evaluate_grid_comp.h"
@@ -19,13 +20,17 @@ struct PushConstants {  // shaders/grid.glsl's
     int gridU, gridV;
     int firstVertex;
     int firstU, firstV;
+    int rowsPerGroup;
 };
+constexpr int kMaxSharedColumns = 256;  // evaluate_grid.comp's, rows x control columns
 
 // Surface s's push constants; firstParameter: where its samples start in the parameter table.
-PushConstants pushConstants(const ComputeGrid& grid, int s, int firstParameter) {
+// A workgroup takes as many rows as keep its lanes busy and its row curves in shared memory.
+PushConstants pushConstants(const ComputeGrid& grid, const gpu::GpuSurface& surface, int s, int firstParameter) {
     const SurfaceGrid& g = grid.surfaces[static_cast<size_t>(s)];
     const int gridU = static_cast<int>(g.u.size()), gridV = static_cast<int>(g.v.size());
-    return {s, gridU, gridV, g.firstVertex, firstParameter, firstParameter + gridU};
+    const int rows = std::clamp(std::min(int(kGroup) / gridV, kMaxSharedColumns / surface.cols), 1, gridU);
+    return {s, gridU, gridV, g.firstVertex, firstParameter, firstParameter + gridU, rows};
 }
 
 uint32_t groups(size_t count) {
@@ -52,7 +57,7 @@ Result<std::unique_ptr<ComputeEvaluator>> ComputeEvaluator::create(Context& cont
     constexpr VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     e->vertices_ = Buffer(context, static_cast<VkDeviceSize>(e->vertexCount()) * sizeof(gpu::GpuVertex),
                           storage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, MemoryUse::GpuOnly);
-    // Columns are indexed like the parameter table (only the v entries are written).
+    // Row and column bases, indexed like the parameter table.
     e->columns_ = Buffer(context, parameters.size() * sizeof(gpu::GpuBasisColumn), storage, MemoryUse::GpuOnly);
     e->parameters_ = Buffer(context, parameters.size() * sizeof(float), storage, MemoryUse::GpuOnly);
     e->parameters_.upload(0, std::as_bytes(std::span(parameters)));
@@ -99,9 +104,10 @@ Result<std::unique_ptr<ComputeEvaluator>> ComputeEvaluator::create(Context& cont
         const VkDescriptorSet sets[2] = {model.descriptorSet(), e->output_.set};
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout, 0, 2, sets, 0, nullptr);
         for (int s = 0; s < model.surfaceCount(); ++s) {
-            const PushConstants push = pushConstants(e->grid_, s, e->firstParameters_[static_cast<size_t>(s)]);
+            const PushConstants push =
+                pushConstants(e->grid_, model.surface(s), s, e->firstParameters_[static_cast<size_t>(s)]);
             vkCmdPushConstants(cmd, pipelineLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
-            vkCmdDispatch(cmd, groups(static_cast<size_t>(push.gridV)), 1, 1);
+            vkCmdDispatch(cmd, groups(static_cast<size_t>(push.gridU + push.gridV)), 1, 1);
         }
     });
     return e;
@@ -111,16 +117,16 @@ void ComputeEvaluator::record(VkCommandBuffer cmd, std::span<const char> only) c
     GpuModel::recordUploadBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
     const VkDescriptorSet sets[2] = {model_.descriptorSet(), output_.set};
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 2, sets, 0, nullptr);
-    // One dispatch per surface, with the pipeline variant it needs; one workgroup per grid row.
+    // One dispatch per surface, with the pipeline variant it needs; a workgroup per few grid rows.
     int bound = -1;
     for (int s = 0; s < model_.surfaceCount(); ++s) {
         if (!only.empty() && (size_t(s) >= only.size() || !only[size_t(s)])) continue;
         const int rule = needsDegenerateRule(model_.surface(s)) ? 1 : 0;
         if (rule != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines_[rule].get());
         bound = rule;
-        const PushConstants push = pushConstants(grid_, s, firstParameters_[static_cast<size_t>(s)]);
+        const PushConstants push = pushConstants(grid_, model_.surface(s), s, firstParameters_[static_cast<size_t>(s)]);
         vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
-        vkCmdDispatch(cmd, static_cast<uint32_t>(push.gridU), 1, 1);
+        vkCmdDispatch(cmd, static_cast<uint32_t>((push.gridU + push.rowsPerGroup - 1) / push.rowsPerGroup), 1, 1);
     }
     // Then the seams: every copy, whichever surfaces were evaluated (a few thousand vertices).
     if (!grid_.seamCopies.empty()) {

@@ -55,21 +55,38 @@ void main() {
     if (fixedLevel > 0.0) {
         outer = vec4(fixedLevel);
     } else {
-        // Each edge as (corner, midpoint, corner), evaluated by the patch that owns it (an edge
-        // shared with another surface: its owner's, GpuPatchSeams), in one loop (one copy of the
-        // evaluator in the compiled shader).
-        vec3 screen[12];
-        for (int k = 0; k < 12; ++k) {
-            int e = k / 3, map = seams[patchIndex[0]].edgeMap[e];
-            int owner = map < kSeamCollapsedEdge ? seams[patchIndex[0]].edgePatch[e] : -1;  // collapsed: its own length, 0
-            GpuPatch q = patches[owner >= 0 ? owner : patchIndex[0]];
-            int edge = owner >= 0 ? map & 3 : e;
+        // Each edge as (corner, midpoint, corner): the patch's 4 corners and 4 edge midpoints, and
+        // for an edge shared with another surface its owner's three (GpuPatchSeams), all evaluated
+        // in one loop (one copy of the evaluator in the compiled shader).
+        const ivec3 ownEdges[4] = ivec3[4](ivec3(0, 4, 1), ivec3(0, 5, 2), ivec3(2, 6, 3), ivec3(1, 7, 3));
+        int source[20];
+        vec2 at[20];
+        ivec3 edgePoints[4];
+        for (int k = 0; k < 8; ++k) {
+            source[k] = patchIndex[0];
+            at[k] = k < 4 ? vec2(float(k >> 1), float(k & 1)) : edgeCoordinates(k - 4, 0.5);
+        }
+        int count = 8;
+        for (int e = 0; e < 4; ++e) {
+            int map = seams[patchIndex[0]].edgeMap[e], owner = seams[patchIndex[0]].edgePatch[e];
+            edgePoints[e] = ownEdges[e];
+            if (owner < 0 || map >= kSeamCollapsedEdge) continue;  // collapsed: its own length, 0
+            for (int c = 0; c < 3; ++c) {
+                source[count + c] = owner;
+                at[count + c] = edgeCoordinates(map & 3, 0.5 * float(c));
+            }
+            edgePoints[e] = ivec3(count, count + 1, count + 2);
+            count += 3;
+        }
+        vec3 screen[20];
+        for (int k = 0; k < count; ++k) {
+            GpuPatch q = patches[source[k]];
             GpuSurface qs = surfaces[q.surface];
-            screen[k] = toScreen(qs, q, patchParameters(qs, q, edgeCoordinates(edge, 0.5 * float(k % 3))));
+            screen[k] = toScreen(qs, q, patchParameters(qs, q, at[k]));
         }
         float maxLevel = frame.viewport.w;
         for (int e = 0; e < 4; ++e) {
-            vec3 a = screen[3 * e], m = screen[3 * e + 1], b = screen[3 * e + 2];
+            vec3 a = screen[edgePoints[e].x], m = screen[edgePoints[e].y], b = screen[edgePoints[e].z];
             bool behind = a.z <= 0.0 || m.z <= 0.0 || b.z <= 0.0;
             float pixels = length(m.xy - a.xy) + length(b.xy - m.xy);
             outer[e] = behind ? maxLevel : clamp(ceil(pixels / frame.viewport.z), 1.0, maxLevel);
