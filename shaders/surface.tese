@@ -51,23 +51,28 @@ void positionSource(int patchIndex, vec2 t, out int source, out vec2 sourceT) {
     }
 }
 
+// Position and unit normal at tessellation coordinates t of a patch.
+void evaluateAt(int patchIndex, vec2 t, out vec3 position, out vec3 normal) {
+    GpuPatch p = patches[patchIndex];
+    GpuSurface s = surfaces[p.surface];
+    vec2 uv = patchParameters(s, p, t);
+    evaluateInSpan(s, mfFindSpanFrom(s.rows - 1, p.spanU, uv.x, s.knotUOffset),
+                   mfFindSpanFrom(s.cols - 1, p.spanV, uv.y, s.knotVOffset), uv.x, uv.y, position, normal);
+}
+
 void main() {
     vec2 t = gl_TessCoord.xy;
     int source;
     vec2 sourceT;
     positionSource(tessPatch, t, source, sourceT);
-    // One evaluation, or on a seam two: the owner's for the position, this patch's for the normal
-    // (a crease keeps each side's shading).
+    // This patch's evaluation, and on a seam the owner's for the position (the normal stays this
+    // patch's: a crease keeps each side's shading). The first reads one patch's data for all the
+    // patch's vertices, which lavapipe loads once rather than per vertex.
     vec3 position, normal;
-    int evaluations = source == tessPatch ? 1 : 2;
-    for (int k = 0; k < evaluations; ++k) {
-        GpuPatch p = patches[k == 0 ? source : tessPatch];
-        GpuSurface s = surfaces[p.surface];
-        vec2 uv = patchParameters(s, p, k == 0 ? sourceT : t);
-        vec3 kPosition;
-        evaluateInSpan(s, mfFindSpanFrom(s.rows - 1, p.spanU, uv.x, s.knotUOffset),
-                       mfFindSpanFrom(s.cols - 1, p.spanV, uv.y, s.knotVOffset), uv.x, uv.y, kPosition, normal);
-        if (k == 0) position = kPosition;
+    evaluateAt(tessPatch, t, position, normal);
+    if (source != tessPatch) {
+        vec3 ownerNormal;
+        evaluateAt(source, sourceT, position, ownerNormal);
     }
     worldPosition = position;
     worldNormal = normal;
