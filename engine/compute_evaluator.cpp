@@ -54,6 +54,7 @@ Result<std::unique_ptr<ComputeEvaluator>> ComputeEvaluator::create(Context& cont
         first += e->grid_.surfaces[s].u.size() + e->grid_.surfaces[s].v.size();
     }
     const auto& copies = e->grid_.seamCopies;
+    static_assert(sizeof(copies[0]) == 2 * sizeof(int));  // seam_copy.comp's ivec2
     constexpr VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     e->vertices_ = Buffer(context, static_cast<VkDeviceSize>(e->vertexCount()) * sizeof(gpu::GpuVertex),
                           storage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, MemoryUse::GpuOnly);

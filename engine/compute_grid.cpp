@@ -180,8 +180,8 @@ ComputeGrid planComputeGrid(std::span<const Surface<double>> surfaces, std::span
                 copy(cornerVertex(int(p), c), cornerVertex(seam.cornerPatch[c], seam.cornerMap[c]));
         for (int e = 0; e < 4; ++e) {
             if (seam.edgePatch[e] < 0) continue;
-            const gpu::GpuPatch& q = patches[p];
-            const int n = e % 2 == 0 ? steps(q.surface, 1, q.spanV) : steps(q.surface, 0, q.spanU);
+            const gpu::GpuPatch& own = patches[p];
+            const int n = e % 2 == 0 ? steps(own.surface, 1, own.spanV) : steps(own.surface, 0, own.spanU);
             const int map = seam.edgeMap[e];
             for (int k = 0; k <= n; ++k) {
                 if (map >= gpu::kSeamCollapsedEdge)
