@@ -8,14 +8,18 @@
 namespace mf {
 namespace {
 
-// One direction of one surface: its knots and, per knot span, its length, steps and first sample.
+// One direction of one surface: its knots and, per knot span, its length, class, steps and first
+// sample.
 struct Direction {
     const std::vector<double>* knots = nullptr;
     int degree = 0, count = 0;  // control points along it
+    int firstNode = 0;          // of its spans among all directions' spans
     std::vector<double> length;
-    std::vector<int> steps, firstSample;  // indexed by span
+    std::vector<int> spanClass, steps, firstSample;  // indexed by span
     bool nonEmpty(int k) const { return (*knots)[size_t(k)] < (*knots)[size_t(k + 1)]; }
+    double knot(int k) const { return (*knots)[size_t(k)]; }
 };
+using Directions = std::vector<Direction>;  // surface s, direction d (0: u, 1: v) at 2 s + d
 
 constexpr int kIsolines = 5;  // across the surface, where a span's length is measured
 constexpr int kChords = 4;    // per span and isoline
@@ -39,91 +43,100 @@ double spanLength(const Surface<double>& s, int d, double a, double b) {
     return longest;
 }
 
-}  // namespace
-
-ComputeGrid planComputeGrid(std::span<const Surface<double>> surfaces, std::span<const gpu::GpuPatch> patches,
-                            std::span<const gpu::GpuPatchSeams> seams, int grid) {
-    // Spans as union-find nodes: surface s, direction d (0: u, 1: v), span k.
-    std::vector<Direction> directions;
-    std::vector<int> firstNode;
+Directions measureSpans(std::span<const Surface<double>> surfaces) {
+    Directions directions;
     int nodes = 0;
     for (const Surface<double>& s : surfaces)
         for (int d = 0; d < 2; ++d) {
-            Direction dir{d == 0 ? &s.knotsU : &s.knotsV, d == 0 ? s.degreeU : s.degreeV, d == 0 ? s.rows : s.cols};
+            Direction dir{d == 0 ? &s.knotsU : &s.knotsV, d == 0 ? s.degreeU : s.degreeV, d == 0 ? s.rows : s.cols,
+                          nodes};
             dir.length.assign(size_t(dir.count), 0);
+            dir.spanClass.assign(size_t(dir.count), -1);
             dir.steps.assign(size_t(dir.count), 0);
             dir.firstSample.assign(size_t(dir.count), -1);
             for (int k = dir.degree; k < dir.count; ++k)
-                if (dir.nonEmpty(k))
-                    dir.length[size_t(k)] = spanLength(s, d, (*dir.knots)[size_t(k)], (*dir.knots)[size_t(k + 1)]);
+                if (dir.nonEmpty(k)) dir.length[size_t(k)] = spanLength(s, d, dir.knot(k), dir.knot(k + 1));
+            nodes += dir.count;
             directions.push_back(std::move(dir));
-            firstNode.push_back(nodes);
-            nodes += directions.back().count;
         }
-    const auto node = [&](int surface, int d, int span) { return firstNode[size_t(2 * surface + d)] + span; };
+    return directions;
+}
 
-    // Spans across a seam are one class; an edge u = const runs along v and the other way round.
-    DisjointSets classes(static_cast<size_t>(nodes));
+// The span classes: each class's longest span, and whether it holds a surface's first or last span
+// (which must have a step).
+struct SpanClasses {
+    std::vector<double> length;
+    std::vector<char> atEnd;
+    int steps(int c, double h) const {
+        return std::max(int(std::lround(length[size_t(c)] / h)), int(atEnd[size_t(c)]));
+    }
+};
+
+// Spans across a seam are one class; an edge u = const runs along v and the other way round.
+SpanClasses classifySpans(Directions& directions, std::span<const gpu::GpuPatch> patches,
+                          std::span<const gpu::GpuPatchSeams> seams) {
+    const size_t nodes = size_t(directions.back().firstNode + directions.back().count);
+    DisjointSets sets(nodes);
     const auto spanNode = [&](int patch, int edge) {
         const gpu::GpuPatch& p = patches[size_t(patch)];
-        return edge % 2 == 0 ? node(p.surface, 1, p.spanV) : node(p.surface, 0, p.spanU);
+        const Direction& dir = directions[size_t(2 * p.surface + (edge % 2 == 0 ? 1 : 0))];
+        return dir.firstNode + (edge % 2 == 0 ? p.spanV : p.spanU);
     };
     for (size_t p = 0; p < patches.size(); ++p)
         for (int e = 0; e < 4; ++e)
             if (seams[p].edgePatch[e] >= 0 && seams[p].edgeMap[e] < gpu::kSeamCollapsedEdge)
-                classes.join(spanNode(int(p), e), spanNode(seams[p].edgePatch[e], seams[p].edgeMap[e] & 3));
-    // Each class's longest span, and whether it holds a surface's first or last span.
-    std::vector<double> classLength(static_cast<size_t>(nodes), 0);
-    std::vector<char> classAtEnd(static_cast<size_t>(nodes), 0);
-    for (size_t s = 0; s < surfaces.size(); ++s)
-        for (int d = 0; d < 2; ++d) {
-            const Direction& dir = directions[2 * s + size_t(d)];
-            int first = -1, last = -1;
-            for (int k = dir.degree; k < dir.count; ++k)
-                if (dir.nonEmpty(k)) last = k, first = first < 0 ? k : first;
-            for (int k = first; k <= last; ++k) {
-                if (!dir.nonEmpty(k)) continue;
-                const auto c = size_t(classes.find(node(int(s), d, k)));
-                classLength[c] = std::max(classLength[c], dir.length[size_t(k)]);
-                if (k == first || k == last) classAtEnd[c] = 1;
-            }
+                sets.join(spanNode(int(p), e), spanNode(seams[p].edgePatch[e], seams[p].edgeMap[e] & 3));
+    SpanClasses classes{std::vector<double>(nodes, 0), std::vector<char>(nodes, 0)};
+    for (Direction& dir : directions) {
+        int first = -1, last = -1;
+        for (int k = dir.degree; k < dir.count; ++k)
+            if (dir.nonEmpty(k)) last = k, first = first < 0 ? k : first;
+        for (int k = std::max(first, 0); k <= last; ++k) {
+            if (!dir.nonEmpty(k)) continue;
+            const int c = dir.spanClass[size_t(k)] = sets.find(dir.firstNode + k);
+            classes.length[size_t(c)] = std::max(classes.length[size_t(c)], dir.length[size_t(k)]);
+            if (k == first || k == last) classes.atEnd[size_t(c)] = 1;
         }
-    const auto classSteps = [&](size_t c, double h) {
-        return std::max(int(std::lround(classLength[c] / h)), int(classAtEnd[c]));
-    };
-    // The spacing: about grid x grid vertices per surface (their count falls as h grows).
+    }
+    return classes;
+}
+
+// The spacing that gives about `wanted` vertices in all (their count falls as h grows).
+double chooseSpacing(const Directions& directions, const SpanClasses& classes, double wanted) {
     const auto vertexCount = [&](double h) {
         double total = 0;
-        for (size_t s = 0; s < surfaces.size(); ++s) {
+        for (size_t s = 0; s < directions.size(); s += 2) {
             double samples[2] = {1, 1};
             for (int d = 0; d < 2; ++d) {
-                const Direction& dir = directions[2 * s + size_t(d)];
+                const Direction& dir = directions[s + size_t(d)];
                 for (int k = dir.degree; k < dir.count; ++k)
-                    if (dir.nonEmpty(k)) samples[d] += classSteps(size_t(classes.find(node(int(s), d, k))), h);
+                    if (dir.nonEmpty(k)) samples[d] += classes.steps(dir.spanClass[size_t(k)], h);
             }
             total += samples[0] * samples[1];
         }
         return total;
     };
-    const double wanted = double(surfaces.size()) * grid * grid;
     double low = 1e-9, high = 1e9;  // in the model's units
     for (int i = 0; i < 100 && high / low > 1 + 1e-9; ++i) {
         const double h = std::sqrt(low * high);
         (vertexCount(h) > wanted ? low : high) = h;
     }
+    return high;
+}
 
+// Every surface's samples at spacing h, recording each span's steps and first sample.
+ComputeGrid layGrids(Directions& directions, const SpanClasses& classes, double h) {
     ComputeGrid out;
-    for (size_t s = 0; s < surfaces.size(); ++s) {
+    for (size_t s = 0; s < directions.size(); s += 2) {
         SurfaceGrid g;
         for (int d = 0; d < 2; ++d) {
-            Direction& dir = directions[2 * s + size_t(d)];
+            Direction& dir = directions[s + size_t(d)];
             std::vector<double>& samples = d == 0 ? g.u : g.v;
-            samples.push_back((*dir.knots)[size_t(dir.degree)]);
+            samples.push_back(dir.knot(dir.degree));
             for (int k = dir.degree; k < dir.count; ++k) {
                 if (!dir.nonEmpty(k)) continue;
-                const double a = (*dir.knots)[size_t(k)], b = (*dir.knots)[size_t(k + 1)];
-                const int n = classSteps(size_t(classes.find(node(int(s), d, k))), high);
-                dir.steps[size_t(k)] = n;
+                const double a = dir.knot(k), b = dir.knot(k + 1);
+                const int n = dir.steps[size_t(k)] = classes.steps(dir.spanClass[size_t(k)], h);
                 if (n == 0) continue;
                 if (samples.back() != a) samples.push_back(a);  // after a span without steps
                 dir.firstSample[size_t(k)] = int(samples.size()) - 1;
@@ -134,7 +147,12 @@ ComputeGrid planComputeGrid(std::span<const Surface<double>> surfaces, std::span
         out.vertexCount += int(g.u.size() * g.v.size());
         out.surfaces.push_back(std::move(g));
     }
+    return out;
+}
 
+// The copies that give a seam's vertices their owner's positions (engine/patch_seams.h).
+void addSeamCopies(ComputeGrid& out, const Directions& directions, std::span<const gpu::GpuPatch> patches,
+                   std::span<const gpu::GpuPatchSeams> seams) {
     // The grid vertex at (i, j) samples of a surface; -1 where it has no such sample.
     const auto vertex = [&](int surface, int i, int j) {
         const SurfaceGrid& g = out.surfaces[size_t(surface)];
@@ -147,7 +165,7 @@ ComputeGrid planComputeGrid(std::span<const Surface<double>> surfaces, std::span
         const std::vector<double>& samples = d == 0 ? out.surfaces[size_t(surface)].u : out.surfaces[size_t(surface)].v;
         const int n = dir.steps[size_t(span)];
         if (n > 0) return dir.firstSample[size_t(span)] + step;
-        const double at = (*dir.knots)[size_t(step == 0 ? span : span + 1)];
+        const double at = dir.knot(step == 0 ? span : span + 1);
         const auto it = std::lower_bound(samples.begin(), samples.end(), at);
         return it != samples.end() && *it == at ? int(it - samples.begin()) : -1;
     };
@@ -191,6 +209,17 @@ ComputeGrid planComputeGrid(std::span<const Surface<double>> surfaces, std::span
             }
         }
     }
+}
+
+}  // namespace
+
+ComputeGrid planComputeGrid(std::span<const Surface<double>> surfaces, std::span<const gpu::GpuPatch> patches,
+                            std::span<const gpu::GpuPatchSeams> seams, int grid) {
+    Directions directions = measureSpans(surfaces);
+    const SpanClasses classes = classifySpans(directions, patches, seams);
+    const double h = chooseSpacing(directions, classes, double(surfaces.size()) * grid * grid);
+    ComputeGrid out = layGrids(directions, classes, h);
+    addSeamCopies(out, directions, patches, seams);
     return out;
 }
 
