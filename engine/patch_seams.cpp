@@ -84,12 +84,7 @@ std::vector<gpu::GpuPatchSeams> findPatchSeams(std::span<const Surface<double>> 
     std::fill(std::begin(none.cornerPatch), std::end(none.cornerPatch), -1);
     std::vector<gpu::GpuPatchSeams> seams(patches.size(), none);
 
-    Vec3<double> low(1e300), high(-1e300);
-    for (const Surface<double>& s : surfaces)
-        for (const Vec4<double>& p : s.controlPoints) {
-            low = glm::min(low, cartesian(p));
-            high = glm::max(high, cartesian(p));
-        }
+    const auto [low, high] = controlPointBounds(surfaces);
     const double tolerance = kTolerance * glm::length(high - low);
 
     // A collapsed edge is a point: every vertex on it takes that point's corner owner's position.

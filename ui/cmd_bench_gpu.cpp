@@ -130,7 +130,7 @@ int benchGpu(CommandArgs args) {
             std::fprintf(stderr, "mimicface bench gpu: %s\n", model.error().message.c_str());
             return 1;
         }
-        for (const auto& f : model->features) surfaces.push_back(f.surface);
+        surfaces = surfacesOf(*model);
         modelName = modelPath;
     } else {
         surfaces.push_back(benchmarkSurface());

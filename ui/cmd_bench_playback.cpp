@@ -68,8 +68,7 @@ int benchPlayback(CommandArgs args) {
     auto context = Context::create({false, device, true});
     if (!context) return fail(context.error().message);
     Context& c = **context;
-    std::vector<Surface<double>> surfaces;
-    for (const auto& f : model->features) surfaces.push_back(f.surface);
+    const std::vector<Surface<double>> surfaces = surfacesOf(*model);
     const PlayerSettings settings;  // 1280 x 720, 4x MSAA, compute 25 x 25: the editing default
     auto player = HeadlessPlayer::create(c, surfaces, concatenatedDeltas(*set), settings);
     if (!player) return fail(player.error().message);

@@ -134,8 +134,7 @@ int runPlay(CommandArgs args) {
     auto context = Context::create({validate, device, true});
     if (!context) return fail(context.error().message);
     std::printf("device: %s\n", (*context)->deviceName().c_str());
-    std::vector<Surface<double>> surfaces;
-    for (const auto& f : model->features) surfaces.push_back(f.surface);
+    const std::vector<Surface<double>> surfaces = surfacesOf(*model);
     auto player = HeadlessPlayer::create(**context, surfaces, concatenatedDeltas(*set), settings);
     if (!player) return fail(player.error().message);
 

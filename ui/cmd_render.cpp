@@ -137,8 +137,7 @@ int runRender(CommandArgs args) {
         model = std::move(*posed);
         std::printf("posed with %zu expression weights (CPU blend)\n", weights.size());
     }
-    std::vector<Surface<double>> surfaces;
-    for (const auto& f : model->features) surfaces.push_back(f.surface);
+    const std::vector<Surface<double>> surfaces = surfacesOf(*model);
     if (overlay.showCurves || overlay.showControlNet || overlay.showControlPoints || overlay.showAxes) {
         // The curve model beside the surface model, as the editor opens it.
         std::optional<CurveModel> curves;

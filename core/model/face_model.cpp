@@ -40,4 +40,10 @@ Status validateSurfaceModel(const SurfaceModel& model) {
     return validateModel(model, "surface", [](const SurfaceFeature& f) { return validateSurface(f.surface); });
 }
 
+std::vector<Surface<double>> surfacesOf(const SurfaceModel& model) {
+    std::vector<Surface<double>> out;
+    for (const SurfaceFeature& f : model.features) out.push_back(f.surface);
+    return out;
+}
+
 }  // namespace mf

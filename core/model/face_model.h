@@ -44,4 +44,7 @@ struct SurfaceModel {
 Status validateCurveModel(const CurveModel& model);
 Status validateSurfaceModel(const SurfaceModel& model);
 
+// The model's surfaces in feature order (what the GPU model and the evaluators take).
+std::vector<Surface<double>> surfacesOf(const SurfaceModel& model);
+
 }  // namespace mf

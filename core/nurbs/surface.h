@@ -18,6 +18,8 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <span>
+#include <utility>
 #include <vector>
 
 namespace mf {
@@ -119,14 +121,22 @@ Vec3<T> surfacePoint(const Surface<T>& s, T u, T v) {
     return surfaceDerivatives(s, u, v, 0)[0][0];
 }
 
+// The bounding box (low, high corners) of the surfaces' control points; none: an empty box.
+template <class T>
+std::pair<Vec3<T>, Vec3<T>> controlPointBounds(std::span<const Surface<T>> surfaces) {
+    Vec3<T> lo(std::numeric_limits<T>::infinity()), hi(-std::numeric_limits<T>::infinity());
+    for (const Surface<T>& s : surfaces)
+        for (const auto& p : s.controlPoints) {
+            lo = glm::min(lo, cartesian(p));
+            hi = glm::max(hi, cartesian(p));
+        }
+    return {lo, hi};
+}
+
 // The diagonal of the control points' bounding box: the surface's size, for absolute tolerances.
 template <class T>
 T controlNetDiagonal(const Surface<T>& s) {
-    Vec3<T> lo = cartesian(s.controlPoints.front()), hi = lo;
-    for (const auto& p : s.controlPoints) {
-        lo = glm::min(lo, cartesian(p));
-        hi = glm::max(hi, cartesian(p));
-    }
+    const auto [lo, hi] = controlPointBounds(std::span(&s, 1));
     return glm::length(hi - lo);
 }
 

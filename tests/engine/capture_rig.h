@@ -23,12 +23,7 @@ struct CaptureRig {
         auto r = SurfaceRenderer::create(context, *model, target->renderPass(), target->samples(), true);
         REQUIRE(r.ok());
         renderer = std::move(*r);
-        Vec3<double> low(1e300), high(-1e300);
-        for (const Surface<double>& s : surfaces)
-            for (const Vec4<double>& p : s.controlPoints) {
-                low = glm::min(low, cartesian(p));
-                high = glm::max(high, cartesian(p));
-            }
+        const auto [low, high] = controlPointBounds(std::span(surfaces));
         camera = frameBox(glm::vec3(low), glm::vec3(high), View::Front, 320.0f / 240.0f);
     }
 

@@ -9,8 +9,12 @@
 
 namespace mf::test {
 
-double gridParameter(double start, double end, int i, int count) {
-    return i == count - 1 ? end : start + (end - start) * i / (count - 1);
+SurfaceSample patchSample(const std::vector<Surface<double>>& surfaces, const gpu::GpuPatch& patch, double tu,
+                          double tv) {
+    const Surface<double>& s = surfaces[static_cast<size_t>(patch.surface)];
+    const double u0 = s.knotsU[static_cast<size_t>(patch.spanU)], u1 = s.knotsU[static_cast<size_t>(patch.spanU + 1)];
+    const double v0 = s.knotsV[static_cast<size_t>(patch.spanV)], v1 = s.knotsV[static_cast<size_t>(patch.spanV + 1)];
+    return {patch.surface, tu == 1 ? u1 : u0 + (u1 - u0) * tu, tv == 1 ? v1 : v0 + (v1 - v0) * tv};
 }
 
 std::vector<SurfaceSample> gridSamples(const ComputeGrid& grid) {

@@ -37,8 +37,10 @@ struct SeamCheck {
 SeamCheck checkSeams(const std::vector<Surface<double>>& surfaces, const std::vector<SurfaceSample>& samples,
                      std::span<const gpu::GpuVertex> vertices);
 
-// The parameter i of count spread uniformly over [start, end], exact at the end.
-double gridParameter(double start, double end, int i, int count);
+// The sample at tessellation coordinates (tu, tv) of a patch (a knot span), exact at the span's
+// knots as the shaders are.
+SurfaceSample patchSample(const std::vector<Surface<double>>& surfaces, const gpu::GpuPatch& patch, double tu,
+                          double tv);
 
 // The compute evaluator's samples (engine/compute_grid.h), in its vertex order.
 std::vector<SurfaceSample> gridSamples(const ComputeGrid& grid);

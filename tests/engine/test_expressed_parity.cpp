@@ -20,12 +20,6 @@ namespace {
 
 const std::string kAssets = MIMICFACE_ASSETS_DIR;
 
-std::vector<Surface<double>> surfacesOf(const SurfaceModel& model) {
-    std::vector<Surface<double>> out;
-    for (const auto& f : model.features) out.push_back(f.surface);
-    return out;
-}
-
 // Whether the reference normal at the sample is a limit (surface.h's degenerate rule).
 bool atCollapsedEdge(const Surface<double>& s, const test::SurfaceSample& sample) {
     const auto d = surfaceDerivatives(s, sample.u, sample.v, 1);

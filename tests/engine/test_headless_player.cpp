@@ -11,12 +11,6 @@ using namespace mf;
 
 namespace {
 
-std::vector<Surface<double>> surfacesOf(const SurfaceModel& model) {
-    std::vector<Surface<double>> out;
-    for (const auto& f : model.features) out.push_back(f.surface);
-    return out;
-}
-
 // Pixels whose colour differs by more than 8 in any channel, and in which image rows.
 struct Difference {
     int pixels = 0;

@@ -17,23 +17,16 @@ namespace {
 std::vector<Surface<double>> genericFace() {
     auto model = readZsm(std::string(MIMICFACE_ASSETS_DIR) + "/generic_face.zsm");
     REQUIRE(model.ok());
-    std::vector<Surface<double>> out;
-    for (const auto& f : model->features) out.push_back(f.surface);
-    return out;
+    return surfacesOf(*model);
 }
 
 // The CPU reference samples of captured vertices: (patch, coordinates) to surface parameters.
 std::vector<test::SurfaceSample> samplesOf(const std::vector<Surface<double>>& surfaces, const GpuModel& model,
                                            std::span<const gpu::GpuCapturedVertex> vertices) {
     std::vector<test::SurfaceSample> samples;
-    for (const gpu::GpuCapturedVertex& v : vertices) {
-        const gpu::GpuPatch& p = model.patches()[static_cast<size_t>(v.coordinates.z)];
-        const Surface<double>& s = surfaces[static_cast<size_t>(p.surface)];
-        const double u0 = s.knotsU[static_cast<size_t>(p.spanU)], u1 = s.knotsU[static_cast<size_t>(p.spanU + 1)];
-        const double v0 = s.knotsV[static_cast<size_t>(p.spanV)], v1 = s.knotsV[static_cast<size_t>(p.spanV + 1)];
-        const double tu = v.coordinates.x, tv = v.coordinates.y;
-        samples.push_back({p.surface, tu == 1 ? u1 : u0 + (u1 - u0) * tu, tv == 1 ? v1 : v0 + (v1 - v0) * tv});
-    }
+    for (const gpu::GpuCapturedVertex& v : vertices)
+        samples.push_back(test::patchSample(surfaces, model.patches()[static_cast<size_t>(v.coordinates.z)],
+                                            v.coordinates.x, v.coordinates.y));
     return samples;
 }
 

@@ -18,15 +18,10 @@ TEST_CASE("the evaluation stage matches the CPU double reference", "[engine][sur
         const auto& patches = rig.model->patches();
         REQUIRE(vertices.size() == patches.size() * (level + 1) * (level + 1));
         std::vector<test::SurfaceSample> samples;
-        for (const gpu::GpuPatch& p : patches) {
-            const Surface<double>& s = surfaces[static_cast<size_t>(p.surface)];
-            const double u0 = s.knotsU[static_cast<size_t>(p.spanU)], u1 = s.knotsU[static_cast<size_t>(p.spanU + 1)];
-            const double v0 = s.knotsV[static_cast<size_t>(p.spanV)], v1 = s.knotsV[static_cast<size_t>(p.spanV + 1)];
+        for (const gpu::GpuPatch& p : patches)
             for (int i = 0; i <= level; ++i)
                 for (int j = 0; j <= level; ++j)
-                    samples.push_back({p.surface, test::gridParameter(u0, u1, i, level + 1),
-                                       test::gridParameter(v0, v1, j, level + 1)});
-        }
+                    samples.push_back(test::patchSample(surfaces, p, double(i) / level, double(j) / level));
         const test::Parity parity = test::compareWithReference(surfaces, samples, vertices);
         INFO("level " << level << ": max position error " << parity.maxPositionError << " x diagonal, normal angle "
                       << parity.maxNormalDegrees << " degrees");

@@ -167,8 +167,7 @@ Status Editor::createGpuModel() {
     surfaceRenderer_.reset();
     gpuModel_.reset();
     if (!document_.surfaces()) return {};
-    std::vector<Surface<double>> surfaces;
-    for (const SurfaceFeature& f : document_.surfaces()->features) surfaces.push_back(f.surface);
+    const std::vector<Surface<double>> surfaces = surfacesOf(*document_.surfaces());
     auto model = GpuModel::create(*context_, surfaces);
     if (!model) return model.error();
     gpuModel_ = std::move(*model);
