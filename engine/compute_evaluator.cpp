@@ -13,31 +13,39 @@ namespace mf {
 namespace {
 
 constexpr uint32_t kGroup = 64;  // local_size_x of tabulate_columns.comp and seam_copy.comp
-constexpr uint32_t kOutputBindings = 4;
+constexpr uint32_t kOutputBindings = 5;
+// Grid points per evaluation workgroup: enough to hide lavapipe's cost per workgroup, few enough
+// that a surface of the editing grid still spreads over several threads.
+constexpr int kPointsPerBlock = 2048;
 
-struct PushConstants {  // shaders/grid.glsl's
+struct TabulationConstants {  // shaders/tabulate_columns.comp's
     int surface;
     int gridU, gridV;
-    int firstVertex;
-    int firstU, firstV;
-    int rowsPerGroup;
+    int firstU;
 };
-constexpr int kMaxSharedColumns = 256;  // evaluate_grid.comp's, rows x control columns
-
-// Surface s's push constants; firstParameter: where its samples start in the parameter table.
-// A workgroup takes as many rows as keep its lanes busy and its row curves in shared memory.
-PushConstants pushConstants(const ComputeGrid& grid, const gpu::GpuSurface& surface, int s, int firstParameter) {
-    const SurfaceGrid& g = grid.surfaces[static_cast<size_t>(s)];
-    const int gridU = static_cast<int>(g.u.size()), gridV = static_cast<int>(g.v.size());
-    const int rows = std::clamp(std::min(int(kGroup) / gridV, kMaxSharedColumns / surface.cols), 1, gridU);
-    return {s, gridU, gridV, g.firstVertex, firstParameter, firstParameter + gridU, rows};
-}
 
 uint32_t groups(size_t count) {
     return static_cast<uint32_t>((count + kGroup - 1) / kGroup);
 }
 
 }  // namespace
+
+// Each surface's grid rows in blocks of about kPointsPerBlock points, the surfaces without the
+// degenerate-normal rule first, so that each pipeline variant takes one dispatch over its blocks.
+void ComputeEvaluator::planBlocks(std::span<const int> firstParameters) {
+    for (int rule : {0, 1})
+        for (int s = 0; s < model_.surfaceCount(); ++s) {
+            if ((needsDegenerateRule(model_.surface(s)) ? 1 : 0) != rule) continue;
+            const SurfaceGrid& g = grid_.surfaces[static_cast<size_t>(s)];
+            const int gridU = static_cast<int>(g.u.size()), gridV = static_cast<int>(g.v.size());
+            const int first = firstParameters[static_cast<size_t>(s)];
+            const int rows = std::clamp(kPointsPerBlock / gridV, 1, gridU);
+            runs_.push_back({s, static_cast<int>(blocks_.size()), 0, rule == 1});
+            for (int row = 0; row < gridU; row += rows)
+                blocks_.push_back({s, row, std::min(rows, gridU - row), gridV, g.firstVertex, first, first + gridU, 0});
+            runs_.back().blocks = static_cast<int>(blocks_.size()) - runs_.back().firstBlock;
+        }
+}
 
 Result<std::unique_ptr<ComputeEvaluator>> ComputeEvaluator::create(Context& context, const GpuModel& model, int grid) {
     if (grid < 2 || grid > 1024) return Error{"grid " + std::to_string(grid) + " is outside 2..1024"};
@@ -48,11 +56,12 @@ Result<std::unique_ptr<ComputeEvaluator>> ComputeEvaluator::create(Context& cont
         parameters.insert(parameters.end(), g.u.begin(), g.u.end());
         parameters.insert(parameters.end(), g.v.begin(), g.v.end());
     }
-    e->firstParameters_.clear();
+    std::vector<int> firstParameters;
     for (size_t s = 0, first = 0; s < e->grid_.surfaces.size(); ++s) {
-        e->firstParameters_.push_back(static_cast<int>(first));
+        firstParameters.push_back(static_cast<int>(first));
         first += e->grid_.surfaces[s].u.size() + e->grid_.surfaces[s].v.size();
     }
+    e->planBlocks(firstParameters);
     const auto& copies = e->grid_.seamCopies;
     static_assert(sizeof(copies[0]) == 2 * sizeof(int));  // seam_copy.comp's ivec2
     constexpr VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
@@ -64,11 +73,13 @@ Result<std::unique_ptr<ComputeEvaluator>> ComputeEvaluator::create(Context& cont
     e->parameters_.upload(0, std::as_bytes(std::span(parameters)));
     e->copies_ = Buffer(context, std::max<size_t>(copies.size(), 1) * sizeof(copies[0]), storage, MemoryUse::GpuOnly);
     if (!copies.empty()) e->copies_.upload(0, std::as_bytes(std::span(copies)));
+    e->blockTable_ = Buffer(context, e->blocks_.size() * sizeof(gpu::GpuGridBlock), storage, MemoryUse::GpuOnly);
+    e->blockTable_.upload(0, std::as_bytes(std::span(e->blocks_)));
     const VkDevice device = context.device();
     e->outputLayout_ = createStorageSetLayout(device, kOutputBindings, VK_SHADER_STAGE_COMPUTE_BIT);
 
     const VkDescriptorSetLayout layouts[2] = {model.setLayout(), e->outputLayout_.get()};
-    const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(PushConstants)};
+    const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(TabulationConstants)};
     e->pipelineLayout_ = createPipelineLayout(device, layouts, std::span(&push, 1));
     const VkPipelineLayout pipelineLayout = e->pipelineLayout_.get();
 
@@ -94,7 +105,8 @@ Result<std::unique_ptr<ComputeEvaluator>> ComputeEvaluator::create(Context& cont
 
     const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kOutputBindings};
     e->output_ = allocateDescriptorSet(device, layouts[1], std::span(&poolSize, 1));
-    const Buffer* output[kOutputBindings] = {&e->vertices_, &e->columns_, &e->parameters_, &e->copies_};
+    const Buffer* output[kOutputBindings] = {&e->vertices_, &e->columns_, &e->parameters_, &e->copies_,
+                                             &e->blockTable_};
     writeStorageSet(device, e->output_.set, output);
 
     // The grid columns' v-bases depend on the knots and the grid only, which never change: one
@@ -105,10 +117,11 @@ Result<std::unique_ptr<ComputeEvaluator>> ComputeEvaluator::create(Context& cont
         const VkDescriptorSet sets[2] = {model.descriptorSet(), e->output_.set};
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout, 0, 2, sets, 0, nullptr);
         for (int s = 0; s < model.surfaceCount(); ++s) {
-            const PushConstants push =
-                pushConstants(e->grid_, model.surface(s), s, e->firstParameters_[static_cast<size_t>(s)]);
+            const SurfaceGrid& g = e->grid_.surfaces[static_cast<size_t>(s)];
+            const TabulationConstants push{s, static_cast<int>(g.u.size()), static_cast<int>(g.v.size()),
+                                           firstParameters[static_cast<size_t>(s)]};
             vkCmdPushConstants(cmd, pipelineLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
-            vkCmdDispatch(cmd, groups(static_cast<size_t>(push.gridU + push.gridV)), 1, 1);
+            vkCmdDispatch(cmd, groups(g.u.size() + g.v.size()), 1, 1);
         }
     });
     return e;
@@ -118,24 +131,34 @@ void ComputeEvaluator::record(VkCommandBuffer cmd, std::span<const char> only) c
     GpuModel::recordUploadBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
     const VkDescriptorSet sets[2] = {model_.descriptorSet(), output_.set};
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 2, sets, 0, nullptr);
-    // One dispatch per surface, with the pipeline variant it needs; a workgroup per few grid rows.
+    // One dispatch per run of consecutive blocks to evaluate that share a pipeline variant: two in
+    // all when every surface is evaluated.
+    auto evaluated = [&](const BlockRun& run) {
+        return only.empty() || (size_t(run.surface) < only.size() && only[size_t(run.surface)]);
+    };
     int bound = -1;
-    for (int s = 0; s < model_.surfaceCount(); ++s) {
-        if (!only.empty() && (size_t(s) >= only.size() || !only[size_t(s)])) continue;
-        const int rule = needsDegenerateRule(model_.surface(s)) ? 1 : 0;
+    for (size_t k = 0; k < runs_.size();) {
+        if (!evaluated(runs_[k])) {
+            ++k;
+            continue;
+        }
+        size_t end = k + 1;
+        while (end < runs_.size() && evaluated(runs_[end]) && runs_[end].rule == runs_[k].rule) ++end;
+        const int rule = runs_[k].rule ? 1 : 0;
         if (rule != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines_[rule].get());
         bound = rule;
-        const PushConstants push = pushConstants(grid_, model_.surface(s), s, firstParameters_[static_cast<size_t>(s)]);
-        vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
-        vkCmdDispatch(cmd, static_cast<uint32_t>((push.gridU + push.rowsPerGroup - 1) / push.rowsPerGroup), 1, 1);
+        const int firstBlock = runs_[k].firstBlock;
+        vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof firstBlock, &firstBlock);
+        vkCmdDispatch(cmd, static_cast<uint32_t>(runs_[end - 1].firstBlock + runs_[end - 1].blocks - firstBlock), 1, 1);
+        k = end;
     }
     // Then the seams: every copy, whichever surfaces were evaluated (a few thousand vertices).
     if (!grid_.seamCopies.empty()) {
-        VkMemoryBarrier evaluated{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-        evaluated.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-        evaluated.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
+        VkMemoryBarrier written{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+        written.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+        written.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
         vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1,
-                             &evaluated, 0, nullptr, 0, nullptr);
+                             &written, 0, nullptr, 0, nullptr);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, seamCopy_.get());
         const int count = static_cast<int>(grid_.seamCopies.size());
         vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof count, &count);

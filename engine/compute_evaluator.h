@@ -1,10 +1,11 @@
 #pragma once
 // The GPU compute evaluator: evaluates every surface of a GpuModel on its parameter grid (about
 // grid x grid samples per surface, even in arc length over the model and laid per knot span so
-// that neighbouring surfaces share their samples along seams: engine/compute_grid.h) into a vertex buffer of positions
-// and unit normals. The grid columns' v-bases are tabulated once at creation (shaders/tabulate_columns.comp); each
-// evaluation then runs one workgroup per grid row (shaders/evaluate_grid.comp), and the vertices on seams take their
-// owner's positions (shaders/seam_copy.comp), so surfaces meet bitwise.
+// that neighbouring surfaces share their samples along seams: engine/compute_grid.h) into a vertex
+// buffer of positions and unit normals. The grid rows' and columns' bases are tabulated once at
+// creation (shaders/tabulate_columns.comp); each evaluation then runs one workgroup per block of
+// grid rows (shaders/evaluate_grid.comp), and the vertices on seams take their owner's positions
+// (shaders/seam_copy.comp), so surfaces meet bitwise.
 
 #include "engine/compute_grid.h"
 #include "engine/gpu_model.h"
@@ -31,15 +32,23 @@ public:
 
 private:
     ComputeEvaluator(Context& context, const GpuModel& model) : context_(context), model_(model) {}
+    void planBlocks(std::span<const int> firstParameters);
+
+    struct BlockRun {  // one surface's blocks in the block table
+        int surface, firstBlock, blocks;
+        bool rule;  // evaluated with the degenerate-normal rule
+    };
 
     Context& context_;
     const GpuModel& model_;
     ComputeGrid grid_;
-    std::vector<int> firstParameters_;  // per surface, in parameters_
+    std::vector<gpu::GpuGridBlock> blocks_;
+    std::vector<BlockRun> runs_;  // in block-table order
     Buffer vertices_;
     Buffer columns_;     // GpuBasisColumn per surface and grid column, tabulated at creation
     Buffer parameters_;  // every surface's u, then v samples (float)
     Buffer copies_;      // grid_.seamCopies
+    Buffer blockTable_;  // blocks_
     vk::UniquePipeline seamCopy_;
     vk::UniqueDescriptorSetLayout outputLayout_;
     vk::UniquePipelineLayout pipelineLayout_;

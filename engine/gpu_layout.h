@@ -61,6 +61,19 @@ struct GpuBasisColumn {
     int reserved2;
 };
 
+// One workgroup's share of the compute evaluation: `rows` grid rows of one surface from firstRow,
+// where that surface's grid lies (engine/compute_grid.h) and its samples in the parameter table.
+struct GpuGridBlock {
+    int surface;
+    int firstRow;
+    int rows;
+    int gridV;        // samples along v (grid columns)
+    int firstVertex;  // of the surface's grid: vertex (i, j) is firstVertex + i * gridV + j
+    int firstU;       // of its u samples in the parameter table
+    int firstV;       // of its v samples
+    int reserved;
+};
+
 // An evaluated surface point: position (w = 1) and unit normal (w = 0).
 struct GpuVertex {
     vec4 position;

@@ -21,6 +21,7 @@ static_assert(sizeof(GpuPatchSeams) == 64);
 static_assert(offsetof(GpuPatchSeams, cornerPatch) == 32);
 static_assert(sizeof(GpuBasisColumn) == 48);
 static_assert(offsetof(GpuBasisColumn, span) == 32);
+static_assert(sizeof(GpuGridBlock) == 32);
 static_assert(sizeof(GpuVertex) == 32);
 static_assert(offsetof(GpuVertex, normal) == 16);
 static_assert(sizeof(GpuCapturedVertex) == 48);

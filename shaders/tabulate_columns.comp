@@ -10,6 +10,11 @@
 #include "shaders/grid.glsl"
 
 layout(local_size_x = 64) in;
+layout(push_constant) uniform Tabulation {
+    int surface;
+    int gridU, gridV;  // samples along u and v
+    int firstU;        // of the surface's samples in the parameter table (its v samples follow)
+} grid;
 layout(std430, set = 1, binding = 1) writeonly buffer Columns { GpuBasisColumn columns[]; };
 
 void main() {
