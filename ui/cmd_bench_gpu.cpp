@@ -21,16 +21,21 @@ namespace {
 constexpr int kGrid = 512;        // compute and CPU grid per surface, as bench cpu-eval
 constexpr int kEditGrid = 64;     // the compute grid an editor would use per surface
 constexpr int kDefaultGrid = 25;  // the editor's default: the compute path, 25 x 25 per surface
+constexpr int kEditorSamples = 1;  // the editor's window: one sample per pixel (engine/swapchain.cpp)
+constexpr int kRenderSamples = 4;  // mimicface render and play: MSAA 4x
 
 struct RenderFigure {
     std::string path;  // tessellation, compute (draw only), compute+evaluate
     int level;         // tessellation level (0: adaptive) or compute grid
+    int samples;       // per pixel
     double frameMs;
     uint64_t triangles, evaluations;
 };
 
 // The editing default: a camera-only frame of the compute path at the editor's grid.
-bool isDefault(const RenderFigure& f) { return f.path == "compute" && f.level == kDefaultGrid; }
+bool isDefault(const RenderFigure& f) {
+    return f.path == "compute" && f.level == kDefaultGrid && f.samples == kEditorSamples;
+}
 
 FrameSettings benchFrameSettings(const OffscreenTarget& target, std::span<const Surface<double>> surfaces) {
     glm::vec3 lo, hi;
@@ -41,7 +46,7 @@ FrameSettings benchFrameSettings(const OffscreenTarget& target, std::span<const 
     return frame;
 }
 
-// Median frame time (record, submit, wait) of frames at 1280 x 720 with MSAA 4x, and the
+// Median frame time (record, submit, wait) of frames at 1280 x 720, and the
 // pipeline-statistics counts of one frame. beforePass records what runs before the render pass
 // (the compute path's evaluation), draw the draws inside it.
 RenderFigure timeFrames(Context& context, const OffscreenTarget& target, const std::string& path, int level,
@@ -71,12 +76,12 @@ RenderFigure timeFrames(Context& context, const OffscreenTarget& target, const s
     vk::check(vkGetQueryPoolResults(context.device(), pool, 0, 1, sizeof counts, counts, sizeof counts,
                                     VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
               "vkGetQueryPoolResults");
-    return {path, level, t.medianSeconds * 1e3, counts[0], counts[1]};
+    return {path, level, static_cast<int>(target.samples()), t.medianSeconds * 1e3, counts[0], counts[1]};
 }
 
 RenderFigure benchTessellation(Context& context, const GpuModel& model, std::span<const Surface<double>> surfaces,
-                               int level) {
-    auto target = OffscreenTarget::create(context, 1280, 720, 4);
+                               int level, int samples) {
+    auto target = OffscreenTarget::create(context, 1280, 720, samples);
     if (!target) throw vk::VulkanError("creating the target", VK_ERROR_INITIALIZATION_FAILED);
     auto renderer = SurfaceRenderer::create(context, model, (*target)->renderPass(), (*target)->samples());
     if (!renderer) throw vk::VulkanError("creating the renderer", VK_ERROR_INITIALIZATION_FAILED);
@@ -89,8 +94,8 @@ RenderFigure benchTessellation(Context& context, const GpuModel& model, std::spa
 // The compute path at `grid` x `grid` vertices per surface: frames that only draw (the camera
 // moved) and frames that evaluate first (an edit or a morph changed the control points).
 std::vector<RenderFigure> benchCompute(Context& context, const GpuModel& model,
-                                       std::span<const Surface<double>> surfaces, int grid) {
-    auto target = OffscreenTarget::create(context, 1280, 720, 4);
+                                       std::span<const Surface<double>> surfaces, int grid, int samples) {
+    auto target = OffscreenTarget::create(context, 1280, 720, samples);
     if (!target) throw vk::VulkanError("creating the target", VK_ERROR_INITIALIZATION_FAILED);
     auto evaluator = ComputeEvaluator::create(context, model, grid);
     if (!evaluator) throw vk::VulkanError("creating the evaluator", VK_ERROR_INITIALIZATION_FAILED);
@@ -112,8 +117,10 @@ int benchGpu(CommandArgs args) {
     ArgParser parser("bench gpu",
                      "On the Vulkan device: compute evaluation throughput (positions + normals, 512 x 512 per\n"
                      "surface) against the CPU grid evaluator (float, one thread) on the same points; the time\n"
-                     "from a control-point edit to the evaluated result; tessellated frames at 1280 x 720 (MSAA\n"
-                     "4x) for fixed levels 4, 8, 16, 32 and adaptive (16 px edges), with triangles per frame.\n"
+                     "from a control-point edit to the evaluated result; frames at 1280 x 720 as the editor draws\n"
+                     "them (one sample per pixel): tessellated at fixed levels 4, 8, 16, 32 and adaptive (16 px\n"
+                     "edges), and on compute grids 17, 25 (the editing default), 33 and 65, with triangles per\n"
+                     "frame; the default and an empty frame again with MSAA 4x, as mimicface render draws them.\n"
                      "MODEL defaults to the generic face, else issue 2's 8 x 8 benchmark surface.");
     parser.positional("MODEL", "a .zsm surface model", &modelPath, false);
     parser.option("device", "NAME|INDEX", "Vulkan device", &device);
@@ -174,13 +181,16 @@ int benchGpu(CommandArgs args) {
     });
 
     std::vector<RenderFigure> frames;
-    {  // the floor: a frame that clears, resolves and draws nothing
-        auto target = OffscreenTarget::create(c, 1280, 720, 4);
+    auto add = [&](std::vector<RenderFigure> figures) {
+        for (RenderFigure& f : figures) frames.push_back(std::move(f));
+    };
+    for (int samples : {kEditorSamples, kRenderSamples}) {  // the floor: a frame that clears (and resolves)
+        auto target = OffscreenTarget::create(c, 1280, 720, samples);
         if (target) frames.push_back(timeFrames(c, **target, "empty", 0, {}, [](VkCommandBuffer) {}));
     }
-    for (int level : {4, 8, 16, 32, 0}) frames.push_back(benchTessellation(c, **model, surfaces, level));
-    for (int grid : {17, kDefaultGrid, 33, 65})
-        for (RenderFigure& f : benchCompute(c, **model, surfaces, grid)) frames.push_back(std::move(f));
+    for (int level : {4, 8, 16, 32, 0}) frames.push_back(benchTessellation(c, **model, surfaces, level, kEditorSamples));
+    for (int grid : {17, kDefaultGrid, 33, 65}) add(benchCompute(c, **model, surfaces, grid, kEditorSamples));
+    add(benchCompute(c, **model, surfaces, kDefaultGrid, kRenderSamples));
 
     if (json) {
         JsonWriter out;
@@ -192,12 +202,12 @@ int benchGpu(CommandArgs args) {
         out.key("edit_grid").value(kEditGrid).key("edit_to_result_ms").value(editTime.medianSeconds * 1e3);
         out.key("render").beginArray();
         for (const RenderFigure& f : frames) {
-            out.beginObject().key("path").value(f.path).key(f.path == "tessellation" ? "tess" : "grid");
-            if (f.level > 0)
-                out.value(f.level);
-            else
-                out.value("adaptive");
-            out.key("frame_ms").value(f.frameMs).key("triangles").value(static_cast<long long>(f.triangles));
+            out.beginObject().key("path").value(f.path);
+            if (f.path == "tessellation" && f.level == 0)
+                out.key("tess").value("adaptive");
+            else if (f.path != "empty")
+                out.key(f.path == "tessellation" ? "tess" : "grid").value(f.level);
+            out.key("samples").value(f.samples).key("frame_ms").value(f.frameMs).key("triangles").value(static_cast<long long>(f.triangles));
             out.key("evaluations").value(static_cast<long long>(f.evaluations));
             out.key("default").value(isDefault(f)).endObject();
         }
@@ -216,9 +226,9 @@ int benchGpu(CommandArgs args) {
     std::printf("  edit to result      %7.2f ms (one control point, %d x %d grid per surface)\n",
                 editTime.medianSeconds * 1e3, kEditGrid, kEditGrid);
     for (const RenderFigure& f : frames)
-        std::printf("  frame 1280x720 %-16s %s %-8s %7.2f ms  %8llu triangles%s\n", f.path.c_str(),
+        std::printf("  frame 1280x720 x%d %-16s %s %-8s %7.2f ms  %8llu triangles%s\n", f.samples, f.path.c_str(),
                     f.path == "tessellation" ? "tess" : f.path == "empty" ? "    " : "grid",
-                    f.level > 0 ? std::to_string(f.level).c_str() : "adaptive", f.frameMs,
+                    f.path == "empty" ? "" : f.level > 0 ? std::to_string(f.level).c_str() : "adaptive", f.frameMs,
                     static_cast<unsigned long long>(f.triangles), isDefault(f) ? "  (default)" : "");
     return 0;
 }

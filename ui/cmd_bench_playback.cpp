@@ -1,7 +1,8 @@
 // mimicface bench playback: expression playback as the editor does it, headless: per frame the
 // timeline evaluated for every unit, the weights uploaded, the control nets blended on the GPU and
-// the face drawn as the editor draws it by default (the compute path, 25 x 25 per surface) at
-// 1280 x 720 (no readback, as a window presents).
+// the face drawn as the editor draws it by default (the compute path, 25 x 25 per surface, one
+// sample per pixel) at 1280 x 720 (no readback, as a window presents); and the same with MSAA 4x,
+// as mimicface play renders its frames.
 
 #include "core/io/expression_file.h"
 #include "core/io/livelink_csv.h"
@@ -39,10 +40,10 @@ int benchPlayback(CommandArgs args) {
     ArgParser parser("bench playback",
                      "Plays a Live Link Face capture on the face with all expression units as GPU morph targets:\n"
                      "frames per second (timeline evaluation, weight upload, blend, the editing default's compute\n"
-                     "path at 25 x 25 per surface, 1280 x 720 with 4x MSAA, offscreen, submit and wait; median of\n"
-                     ">= 7 runs) against the same\n"
-                     "frame without morphing, and the CPU cost per frame of evaluating the timeline for every\n"
-                     "unit and uploading the weights.");
+                     "path at 25 x 25 per surface, 1280 x 720, one sample per pixel as the editor's window,\n"
+                     "offscreen, submit and wait; median of >= 7 runs) against the same frame without morphing\n"
+                     "and with MSAA 4x (as mimicface play renders), and the CPU cost per frame of evaluating the\n"
+                     "timeline for every unit and uploading the weights.");
     parser.positional("MODEL", "a .zsm surface model (default: the generic face)", &modelPath, false);
     parser.option("expressions", "FILE", "the expression units (default: assets/expressions.zex)", &expressionFile);
     parser.option("capture", "FILE.csv", "the capture (default: assets/samples/livelink_all_blendshapes_sweep.csv)",
@@ -69,11 +70,17 @@ int benchPlayback(CommandArgs args) {
     if (!context) return fail(context.error().message);
     Context& c = **context;
     const std::vector<Surface<double>> surfaces = surfacesOf(*model);
-    const PlayerSettings settings;  // 1280 x 720, 4x MSAA, compute 25 x 25: the editing default
-    auto player = HeadlessPlayer::create(c, surfaces, concatenatedDeltas(*set), settings);
+    PlayerSettings settings;  // 1280 x 720, compute 25 x 25: the editing default
+    settings.samples = 1;     // as the editor's window
+    PlayerSettings msaaSettings = settings;
+    msaaSettings.samples = 4;
+    const std::vector<DeltaNet> deltas = concatenatedDeltas(*set);
+    auto player = HeadlessPlayer::create(c, surfaces, deltas, settings);
     if (!player) return fail(player.error().message);
     auto still = HeadlessPlayer::create(c, surfaces, {}, settings);
     if (!still) return fail(still.error().message);
+    auto msaaPlayer = HeadlessPlayer::create(c, surfaces, deltas, msaaSettings);
+    if (!msaaPlayer) return fail(msaaPlayer.error().message);
 
     // CPU per frame: the timeline for every unit, then the weights into the blender's buffer.
     std::vector<double> weights(set->units.size());
@@ -93,15 +100,18 @@ int benchPlayback(CommandArgs args) {
             (void)(*player)->setWeights(weights);
         }
     });
-    // GPU frames: playing the capture, and the neutral face with no morph targets.
+    // GPU frames: playing the capture (without and with MSAA), and the neutral face with no morph targets.
     Status status;
-    const Timing frame = measure(
-        [&] {
-            if (status) status = binding.evaluate(timeline, nextTime(), EndMode::Loop, weights);
-            if (status) status = (*player)->setWeights(weights);
-            if (status) (void)(*player)->render(false);
-        },
-        2.0);
+    const auto play = [&](HeadlessPlayer& p) {
+        return measure(
+            [&] {
+                if (status) status = binding.evaluate(timeline, nextTime(), EndMode::Loop, weights);
+                if (status) status = p.setWeights(weights);
+                if (status) (void)p.render(false);
+            },
+            2.0);
+    };
+    const Timing frame = play(**player), msaaFrame = play(**msaaPlayer);
     if (!status) return fail(status.message());
     const Timing neutral = measure([&] { (void)(*still)->render(false); }, 2.0);
 
@@ -117,9 +127,10 @@ int benchPlayback(CommandArgs args) {
         out.key("units").value(static_cast<int>(set->units.size())).key("tracks").value(timeline.trackCount());
         out.key("animated_tracks").value(active).key("capture_frames").value(capture->frames);
         out.key("width").value(settings.width).key("height").value(settings.height).key("path").value("compute");
-        out.key("grid").value(settings.computeGrid);
+        out.key("grid").value(settings.computeGrid).key("samples").value(settings.samples);
         out.key("playback_fps").value(1.0 / frame.medianSeconds).key("frame_ms").value(frameMs);
         out.key("frame_best_ms").value(frame.bestSeconds * 1e3).key("neutral_frame_ms").value(neutralMs);
+        out.key("msaa4_playback_fps").value(1.0 / msaaFrame.medianSeconds);
         out.key("timeline_ms_per_frame").value(timelineMs).key("timeline_evaluate_ms").value(evaluateMs);
         out.key("weight_upload_ms").value(timelineMs - evaluateMs);
         writeMachine(out);
@@ -129,9 +140,11 @@ int benchPlayback(CommandArgs args) {
     }
     std::printf("bench playback on %s: %zu units, capture %s (%d frames, %d animated tracks)\n", c.deviceName().c_str(),
                 set->units.size(), capturePath.c_str(), capture->frames, active);
-    std::printf("  playback            %7.1f fps (%.2f ms per frame, best %.2f; 1280x720, compute %d x %d, MSAA 4x)\n",
+    std::printf("  playback            %7.1f fps (%.2f ms per frame, best %.2f; 1280x720, compute %d x %d, 1 sample)\n",
                 1.0 / frame.medianSeconds, frameMs, frame.bestSeconds * 1e3, settings.computeGrid,
                 settings.computeGrid);
+    std::printf("  with MSAA 4x        %7.1f fps (%.2f ms per frame)\n", 1.0 / msaaFrame.medianSeconds,
+                msaaFrame.medianSeconds * 1e3);
     std::printf("  neutral, no morphs  %7.1f fps (%.2f ms per frame)\n", 1.0 / neutral.medianSeconds, neutralMs);
     std::printf("  timeline + upload   %7.4f ms per frame (evaluate %.4f ms, upload %.4f ms)\n", timelineMs, evaluateMs,
                 timelineMs - evaluateMs);

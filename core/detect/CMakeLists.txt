@@ -8,6 +8,7 @@ add_library(mimicface_detect STATIC
   regions.cpp
   eyes.cpp
   face_check.cpp
+  eye_classifier.cpp
   eye_scan.cpp
   face_box.cpp
   ranking.cpp

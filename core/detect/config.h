@@ -3,6 +3,8 @@
 // values where it gives one (thesis.txt, chapter 4); the others are marked "ours" and explained
 // in core/detect/README.md.
 
+#include <string>
+
 namespace mf::detect {
 
 struct LuminanceConfig {
@@ -108,8 +110,12 @@ struct ScanConfig {
     // Verification in the eye-normalised face (eye distance eyeDistance px, eyes on one row):
     int eyeDistance = 24;
     double minCheekSkin = 0.6;     // skin fraction of the nose-and-cheeks box under the eyes
-    double maxEyeBridgeRatio = 0.9;  // mean eye grey / mean grey of the nose bridge between them
-    double maxEyeCheekRatio = 0.9;   // mean eye grey / mean grey of the cheek under each eye
+    // An eye's grey is the darkest eyeSpotSize x eyeSpotSize box (about an iris) whose centre lies within
+    // eyeSpotReach of its block's centre (eye distances; fifth round).
+    double eyeSpotSize = 0.2;
+    double eyeSpotReach = 0.1;
+    double maxEyeBridgeRatio = 0.9;  // eye grey / mean grey of the nose bridge between them
+    double maxEyeCheekRatio = 0.9;   // eye grey / mean grey of the cheek under each eye
     double minBridgeSkin = 0.6;      // skin fraction of the nose bridge between the eyes
     double maxMouthRatio = 0.9;      // darkest row of the mouth band / mean grey of nose and cheeks
     // Rule 5 (eq. 4.9) in the scan: the document's 0.5, or -1 to rely on the checks above only; at
@@ -143,6 +149,25 @@ struct FaceBoxConfig {
     double below = 1.75;   // d4
 };
 
+// The learned eye check (ours, a deviation from chapter 4; README "Eye classifier", eye_classifier.h):
+// OpenCV's Haar eye cascade, evaluated only on windows centred near each eye of a pair.
+struct EyeCheckConfig {
+    bool enabled = true;
+    std::string cascadePath;  // empty: haarcascade_eye.xml from Debian's opencv-data
+    // Window sides from windowMin to windowMax eye distances in steps of scaleFactor (an eye with its
+    // lids and corners is about 0.5 eye distances wide), centres within centreTolerance window sides
+    // of the eye, on OpenCV's grid of a tenth of the window.
+    double windowMin = 0.35, windowMax = 0.75;
+    double scaleFactor = 1.2;
+    double centreTolerance = 0.5;
+    // Veto: a pair that passes the face check needs at least vetoWindows accepted windows at one of
+    // its eyes. Vouch: a pair that misses only the contrasts, by at most vouchSlack, is accepted with
+    // at least vouchWindows at each eye (0 = off).
+    int vetoWindows = 1;
+    int vouchWindows = 4;
+    double vouchSlack = 0.1;
+};
+
 struct DetectorConfig {
     // Images are processed at a long side of at most this many pixels (0 = full size; ours, for
     // speed: the method's cost grows with the pixel count while faces stay findable).
@@ -153,6 +178,7 @@ struct DetectorConfig {
     EyeConfig eyes;
     FaceBoxConfig box;
     ScanConfig scan;
+    EyeCheckConfig eyeCheck;
     // Detected boxes overlapping more than this (IoU) with a better one are dropped (ours).
     double duplicateIoU = 0.3;
 };

@@ -1,6 +1,7 @@
 #include "core/detect/detector.h"
 
 #include "core/detect/colour.h"
+#include "core/detect/eye_classifier.h"
 #include "core/detect/eye_scan.h"
 #include "core/detect/eyes.h"
 #include "core/detect/ranking.h"
@@ -52,10 +53,16 @@ Result<std::vector<Face>> detectFaces(const cv::Mat& bgr, const DetectorConfig& 
 
     std::vector<Face> faces;
     if (config.scan.enabled) {
+        EyeClassifier* eyeClassifier = nullptr;
+        if (config.eyeCheck.enabled) {
+            Result<EyeClassifier*> loaded = threadEyeClassifier(config.eyeCheck);
+            if (!loaded) return loaded.error();
+            eyeClassifier = *loaded;
+        }
         cv::Mat workGrey;
         cv::cvtColor(work, workGrey, cv::COLOR_BGR2GRAY);
         ScanDebug scanDebug;
-        for (Face& f : scanFaces(workGrey, skin, config, debug ? &scanDebug : nullptr)) {
+        for (Face& f : scanFaces(workGrey, skin, config, debug ? &scanDebug : nullptr, eyeClassifier)) {
             f.scaleBy(1.0 / scale);
             faces.push_back(f);
         }

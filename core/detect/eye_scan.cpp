@@ -120,9 +120,32 @@ std::vector<Block> levelBlocks(LevelImages& images, const DetectorConfig& config
     return blocks;
 }
 
+// The face check, and with a classifier the learned eye check (EyeCheckConfig): a veto on the pairs
+// the face check accepts (one eye confirmed suffices), and a second route for pairs that miss its
+// contrasts narrowly (both eyes confirmed). `face` is in grey's pixels. The second eye is only
+// classified when the first does not decide.
+bool acceptPair(const FaceEvidence& e, const Face& face, const cv::Mat& grey, const DetectorConfig& config,
+                EyeClassifier* classifier) {
+    const ScanConfig& scan = config.scan;
+    const EyeCheckConfig& check = config.eyeCheck;
+    if (!fitsSkin(e, scan) || e.correlation <= scan.minCorrelation) return false;
+    const bool contrasts = hasFaceContrasts(e, scan);
+    if (!classifier) return contrasts;
+    if (!contrasts && (check.vouchWindows <= 0 || !hasFaceContrasts(e, scan, check.vouchSlack))) return false;
+    const int needed = contrasts ? check.vetoWindows : check.vouchWindows;
+    if (needed <= 0) return true;
+    const cv::Point2f axis = face.rightEye - face.leftEye;
+    const double distance = cv::norm(axis);
+    const cv::Point2f along = axis * static_cast<float>(1.0 / distance);
+    const bool left = classifier->windowsAt(grey, face.leftEye, along, distance, check, needed) >= needed;
+    if (left == contrasts) return left;  // veto: one eye suffices; vouch: a failed eye decides
+    return classifier->windowsAt(grey, face.rightEye, along, distance, check, needed) >= needed;
+}
+
 }  // namespace
 
-std::vector<Face> scanFaces(const cv::Mat& grey, const cv::Mat& skin, const DetectorConfig& config, ScanDebug* debug) {
+std::vector<Face> scanFaces(const cv::Mat& grey, const cv::Mat& skin, const DetectorConfig& config, ScanDebug* debug,
+                            EyeClassifier* eyeClassifier) {
     const ScanConfig& scan = config.scan;
     const EyeConfig& eyes = config.eyes;
     std::vector<Face> faces;
@@ -161,7 +184,7 @@ std::vector<Face> scanFaces(const cv::Mat& grey, const cv::Mat& skin, const Dete
                 const float back = static_cast<float>(1.0 / scale);
                 const Face face = faceFromEyes(a.centre * back, b.centre * back, config.box, faceScore(evidence));
                 if (debug) debug->tested.push_back(face), debug->evidence.push_back(evidence);
-                if (acceptFace(evidence, scan)) faces.push_back(face);
+                if (acceptPair(evidence, face, grey, config, eyeClassifier)) faces.push_back(face);
             }
     }
     return faces;

@@ -5,6 +5,7 @@
 // with warm background, hair or each other in the skin mask are still found.
 
 #include "core/detect/config.h"
+#include "core/detect/eye_classifier.h"
 #include "core/detect/face_box.h"
 #include "core/detect/face_check.h"
 
@@ -22,8 +23,9 @@ struct ScanDebug {
 };
 
 // Faces in the grey image (CV_8U) with its skin mask (same size), before duplicate removal;
-// score = faceScore.
+// score = faceScore. With an eyeClassifier, a pair the face check accepts must also pass the
+// learned eye check (config.eyeCheck) at both eyes.
 std::vector<Face> scanFaces(const cv::Mat& grey, const cv::Mat& skin, const DetectorConfig& config,
-                            ScanDebug* debug = nullptr);
+                            ScanDebug* debug = nullptr, EyeClassifier* eyeClassifier = nullptr);
 
 }  // namespace mf::detect

@@ -43,6 +43,23 @@ cv::Rect centred(cv::Point2f c, double w, double h) {
             std::max(1, static_cast<int>(std::lround(w))), std::max(1, static_cast<int>(std::lround(h)))};
 }
 
+// The darkest mean of a side x side box whose centre lies within `reach` px of c (an iris or pupil,
+// which stays dark behind a bright spectacle lens or a lid highlight), from the integral image
+// (CV_32S) of the normalised face.
+double darkestSpot(const cv::Mat& sums, cv::Point2f c, double side, int reach) {
+    const cv::Rect inside(0, 0, sums.cols - 1, sums.rows - 1);
+    double darkest = 255.0;
+    for (int dy = -reach; dy <= reach; ++dy)
+        for (int dx = -reach; dx <= reach; ++dx) {
+            const cv::Rect r = centred({c.x + static_cast<float>(dx), c.y + static_cast<float>(dy)}, side, side) & inside;
+            if (r.area() == 0) continue;
+            const double sum = sums.at<int>(r.y + r.height, r.x + r.width) - sums.at<int>(r.y, r.x + r.width) -
+                               sums.at<int>(r.y + r.height, r.x) + sums.at<int>(r.y, r.x);
+            darkest = std::min(darkest, sum / r.area());
+        }
+    return darkest;
+}
+
 double ratio(double a, double b) {
     return b > 0.0 ? a / b : 1.0;
 }
@@ -82,9 +99,14 @@ FaceEvidence measureFace(const cv::Mat& grey, const cv::Mat& skin, cv::Point2f l
     e.correlation = patchCorrelation(face, l, r, radius, eyes.mirrorSecondEye);
 
     // Face structure (ours; the relations of Sinha's ratio template): each eye is darker than the
-    // nose bridge between the eyes and than the cheek under it.
-    const double eyeSize = 0.3 * d;
-    const double eyeL = meanIn(face, centred(l, eyeSize, eyeSize)), eyeR = meanIn(face, centred(r, eyeSize, eyeSize));
+    // nose bridge between the eyes and than the cheek under it. An eye's grey is its darkest
+    // iris-sized spot near the block (fifth round), not the block's mean: behind a bright spectacle
+    // lens or a lid highlight the pupil stays dark.
+    const int reach = static_cast<int>(std::lround(scan.eyeSpotReach * d));
+    cv::Mat sums;
+    cv::integral(face, sums, CV_32S);
+    const double eyeL = darkestSpot(sums, l, scan.eyeSpotSize * d, reach);
+    const double eyeR = darkestSpot(sums, r, scan.eyeSpotSize * d, reach);
     const double bridge = meanIn(face, centred({0.5f * (l.x + r.x), l.y}, 0.3 * d, 0.3 * d));
     const float below = static_cast<float>(0.55 * d);
     const double cheekL = meanIn(face, centred({l.x, l.y + below}, 0.4 * d, 0.3 * d));
@@ -104,10 +126,17 @@ FaceEvidence measureFace(const cv::Mat& grey, const cv::Mat& skin, cv::Point2f l
     return e;
 }
 
+bool fitsSkin(const FaceEvidence& e, const ScanConfig& scan) {
+    return e.inside && e.cheekSkin >= scan.minCheekSkin && e.bridgeSkin >= scan.minBridgeSkin;
+}
+
+bool hasFaceContrasts(const FaceEvidence& e, const ScanConfig& scan, double slack) {
+    return e.eyeBridgeRatio <= scan.maxEyeBridgeRatio + slack && e.eyeCheekRatio <= scan.maxEyeCheekRatio + slack &&
+           e.mouthRatio <= scan.maxMouthRatio + slack;
+}
+
 bool acceptFace(const FaceEvidence& e, const ScanConfig& scan) {
-    return e.inside && e.cheekSkin >= scan.minCheekSkin && e.bridgeSkin >= scan.minBridgeSkin &&
-           e.correlation > scan.minCorrelation && e.eyeBridgeRatio <= scan.maxEyeBridgeRatio &&
-           e.eyeCheekRatio <= scan.maxEyeCheekRatio && e.mouthRatio <= scan.maxMouthRatio;
+    return fitsSkin(e, scan) && e.correlation > scan.minCorrelation && hasFaceContrasts(e, scan);
 }
 
 double faceScore(const FaceEvidence& e) {

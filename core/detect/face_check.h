@@ -12,8 +12,8 @@ namespace mf::detect {
 struct FaceEvidence {
     double cheekSkin = 0.0;       // skin fraction of the nose-and-cheeks box under the eyes
     double correlation = 0.0;     // rule 5, eq. 4.9 (second eye mirrored)
-    double eyeBridgeRatio = 1.0;  // mean eye grey / nose-bridge grey (the bridge is no valley)
-    double eyeCheekRatio = 1.0;   // mean eye grey / cheek grey (the darker of the two eyes' ratios)
+    double eyeBridgeRatio = 1.0;  // eye grey (darkest spot) / nose-bridge grey (the bridge is no valley)
+    double eyeCheekRatio = 1.0;   // eye grey / cheek grey (the larger of the two eyes' ratios)
     double bridgeSkin = 0.0;      // skin fraction of the nose bridge between the eyes
     double mouthRatio = 1.0;      // darkest row of the mouth band / mean grey of nose and cheeks
     bool inside = false;          // the eye-and-cheek area lies inside the image
@@ -31,6 +31,13 @@ cv::Point2f normalisedEye(bool right, const ScanConfig& scan, const FaceBoxConfi
 FaceEvidence measureFace(const cv::Mat& grey, const cv::Mat& skin, cv::Point2f leftEye, cv::Point2f rightEye,
                          const ScanConfig& scan, const EyeConfig& eyes, const FaceBoxConfig& box);
 
+// The skin part of the face check: the eye-and-cheek area lies in the image, nose, cheeks and
+// bridge are skin.
+bool fitsSkin(const FaceEvidence& e, const ScanConfig& scan);
+// The contrast part: each eye darker than bridge and cheek, the mouth darker than the nose band,
+// each ratio at most its bound plus `slack`.
+bool hasFaceContrasts(const FaceEvidence& e, const ScanConfig& scan, double slack = 0.0);
+// Both parts and rule 5.
 bool acceptFace(const FaceEvidence& e, const ScanConfig& scan);
 
 // One number to rank overlapping hypotheses: rule 5's correlation plus the three contrasts.

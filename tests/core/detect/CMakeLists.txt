@@ -9,6 +9,7 @@ add_executable(detect_tests
   test_regions.cpp
   test_eyes.cpp
   test_face_check.cpp
+  test_eye_classifier.cpp
   test_eye_scan.cpp
   test_face_box.cpp
   test_ranking.cpp

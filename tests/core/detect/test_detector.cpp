@@ -79,9 +79,16 @@ TEST_CASE("the eye-pair scan finds a face merged with skin-coloured background",
     const auto withoutScan = detectFaces(face.image, documentOnly);
     REQUIRE(withoutScan.ok());
     CHECK(withoutScan->empty());
-    const auto faces = detectFaces(face.image);
+    // Drawn blobs are no eyes to the learned eye check (EyeCheckConfig), which vetoes them; this
+    // test is about the scan's geometry, so the check is off here.
+    DetectorConfig scanOnly;
+    scanOnly.eyeCheck.enabled = false;
+    const auto faces = detectFaces(face.image, scanOnly);
     REQUIRE(faces.ok());
     REQUIRE(faces->size() == 1);
     CHECK(cv::norm(faces->front().leftEye - face.leftEye) < 3.0);
     CHECK(cv::norm(faces->front().rightEye - face.rightEye) < 3.0);
+    const auto checked = detectFaces(face.image);
+    REQUIRE(checked.ok());
+    CHECK(checked->empty());
 }

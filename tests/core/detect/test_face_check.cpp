@@ -53,3 +53,24 @@ TEST_CASE("measureFace: the synthetic face passes, a shifted pair does not", "[d
     // A pair whose face would leave the image is not measured.
     CHECK_FALSE(measureFace(grey, skin, {2, 290}, {40, 290}, scan, eyes, box).inside);
 }
+
+TEST_CASE("measureFace: an eye is its darkest iris-sized spot, so a bright lens does not hide it", "[detect][facecheck]") {
+    // Eyes drawn as bright lenses (grey 235, wider than the 0.3 d box) with an iris-sized dark pupil
+    // (40, 0.2 d wide) beside the block centre: the box mean is brighter than the cheeks, the pupil not.
+    test::SyntheticFace face = test::makeSyntheticFace();
+    for (cv::Point2f eye : {face.leftEye, face.rightEye}) {
+        cv::circle(face.image, cv::Point(eye), 12, {235, 235, 235}, cv::FILLED);
+        cv::circle(face.image, cv::Point(eye) + cv::Point(4, 0), 5, {40, 40, 40}, cv::FILLED);
+    }
+    cv::Mat grey, skin(face.image.size(), CV_8U, cv::Scalar(0));
+    cv::cvtColor(face.image, grey, cv::COLOR_BGR2GRAY);
+    cv::ellipse(skin, {150, 160}, {60, 80}, 0, 0, 360, 255, cv::FILLED);
+    ScanConfig scan;
+    const FaceEvidence spot = measureFace(grey, skin, face.leftEye, face.rightEye, scan, EyeConfig{}, FaceBoxConfig{});
+    CHECK(spot.eyeCheekRatio < 0.7);
+    CHECK(spot.eyeBridgeRatio < 0.7);
+    scan.eyeSpotSize = 0.3;  // the fourth round's eye value: the mean of the 0.3 d box at the block
+    scan.eyeSpotReach = 0.0;
+    const FaceEvidence mean = measureFace(grey, skin, face.leftEye, face.rightEye, scan, EyeConfig{}, FaceBoxConfig{});
+    CHECK(mean.eyeCheekRatio > 0.9);
+}

@@ -1,0 +1,65 @@
+#pragma once
+// A learned eye check (ours, a deviation from chapter 4; README "Eye classifier"): OpenCV's Haar eye
+// cascade (Debian opencv-data's haarcascade_eye.xml, Viola-Jones stumps on 20 x 20 windows), run only
+// on windows centred near each eye of a hypothesis, at the sizes its eye distance implies. The face
+// check's ratio cues measure brightness relations that nostrils, lids and clutter share with eyes;
+// a classifier trained on eye appearance is evidence of a different kind. It is an eye check, not
+// the face cascade. The cascade is evaluated here, window by window, with OpenCV's arithmetic
+// (cv::CascadeClassifier::detectMultiScale scans whole images: about 1 ms per eye crop, against
+// a few hundred windows needed).
+
+#include "core/detect/config.h"
+#include "core/util/result.h"
+
+#include <opencv2/core.hpp>
+
+#include <string>
+#include <vector>
+
+namespace mf::detect {
+
+class EyeClassifier {
+public:
+    // Loads a stump-based Haar cascade (OpenCV's XML format) from path, or when empty
+    // haarcascade_eye.xml from the Debian opencv-data folders.
+    static Result<EyeClassifier> load(const std::string& path = {});
+
+    cv::Size windowSize() const { return window_; }
+
+    // Whether the cascade accepts the window of its base size with this top-left corner, given the
+    // integral images of the grey image (cv::integral: sums CV_32S, squares CV_64F).
+    bool acceptsWindow(const cv::Mat& sums, const cv::Mat& squares, cv::Point topLeft) const;
+
+    // The number of accepted windows of config's sizes (windowMin..windowMax eye distances, steps of
+    // scaleFactor) centred within centreTolerance eye distances of `eye`, on a grid of a tenth of the
+    // window (OpenCV's), in the grey image (CV_8U) of a face with this eye distance (px) and eye-line
+    // direction `along` (unit vector): the image is resampled so that the eye line is horizontal.
+    // Counting stops at `enough` (the checks need a count, not all windows).
+    int windowsAt(const cv::Mat& grey, cv::Point2f eye, cv::Point2f along, double eyeDistance,
+                  const EyeCheckConfig& config, int enough = 1 << 30);
+
+private:
+    struct Feature {
+        cv::Rect rects[3];
+        float weights[3] = {0.f, 0.f, 0.f};
+    };
+    struct Stump {
+        int feature;
+        float threshold, below, above;  // leaf values for feature < threshold and >= threshold
+    };
+    struct Stage {
+        int first, count;
+        float threshold;
+    };
+    cv::Size window_;
+    std::vector<Feature> features_;
+    std::vector<Stump> stumps_;
+    std::vector<Stage> stages_;
+    cv::Mat crop_, sums_, squares_;  // reused between calls (DESIGN.md convention 3)
+};
+
+// The classifier for config.cascadePath, loaded once per thread (windowsAt reuses buffers); an
+// error names the file that could not be loaded.
+Result<EyeClassifier*> threadEyeClassifier(const EyeCheckConfig& config);
+
+}  // namespace mf::detect

@@ -1,0 +1,77 @@
+#include "core/detect/eye_classifier.h"
+
+#include <catch2/catch.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/objdetect.hpp>
+
+#include <algorithm>
+#include <tuple>
+
+using namespace mf::detect;
+
+namespace {
+
+// Smoothed noise: textured enough that some 20 x 20 windows pass the whole eye cascade.
+cv::Mat texture() {
+    cv::Mat image(160, 200, CV_8U);
+    cv::RNG rng(6);
+    rng.fill(image, cv::RNG::UNIFORM, 0, 256);
+    cv::GaussianBlur(image, image, {0, 0}, 1.5);
+    cv::normalize(image, image, 0, 255, cv::NORM_MINMAX);
+    return image;
+}
+
+bool before(const cv::Rect& a, const cv::Rect& b) {
+    return std::tie(a.y, a.x) < std::tie(b.y, b.x);
+}
+
+}  // namespace
+
+TEST_CASE("EyeClassifier accepts the windows OpenCV's cascade accepts", "[detect][eyeclassifier]") {
+    auto classifier = EyeClassifier::load();
+    REQUIRE(classifier.ok());
+    REQUIRE(classifier->windowSize() == cv::Size(20, 20));
+    const cv::Mat image = texture();
+    cv::Mat sums, squares;
+    cv::integral(image, sums, squares, CV_32S, CV_64F);
+    std::vector<cv::Rect> ours;
+    for (int y = 0; y + 20 <= image.rows; y += 2)  // OpenCV's grid at the base scale
+        for (int x = 0; x + 20 <= image.cols; x += 2)
+            if (classifier->acceptsWindow(sums, squares, {x, y})) ours.push_back({x, y, 20, 20});
+    cv::CascadeClassifier reference("/usr/share/opencv4/haarcascades/haarcascade_eye.xml");
+    REQUIRE_FALSE(reference.empty());
+    std::vector<cv::Rect> theirs;
+    reference.detectMultiScale(image, theirs, 1.1, 0, 0, {20, 20}, {20, 20});  // raw windows, one scale
+    std::sort(ours.begin(), ours.end(), before);
+    std::sort(theirs.begin(), theirs.end(), before);
+    INFO(ours.size() << " windows here, " << theirs.size() << " by OpenCV");
+    CHECK(theirs.size() >= 3);
+    CHECK(ours == theirs);
+}
+
+TEST_CASE("EyeClassifier finds no eye in a flat image and stops counting at enough", "[detect][eyeclassifier]") {
+    auto classifier = EyeClassifier::load();
+    REQUIRE(classifier.ok());
+    const EyeCheckConfig config;
+    CHECK(classifier->windowsAt(cv::Mat(100, 100, CV_8U, cv::Scalar(128)), {50, 50}, {1, 0}, 40, config) == 0);
+    // The texture has accepted windows; near one of them, counting stops at `enough`.
+    const cv::Mat image = texture();
+    cv::Point2f eye;
+    int most = 0;
+    for (float y = 30; y < 130; y += 10)
+        for (float x = 30; x < 170; x += 10) {
+            const int n = classifier->windowsAt(image, {x, y}, {1, 0}, 40, config);
+            if (n > most) most = n, eye = {x, y};
+        }
+    REQUIRE(most >= 2);
+    CHECK(classifier->windowsAt(image, eye, {1, 0}, 40, config, 1) == 1);
+}
+
+TEST_CASE("a missing or malformed eye cascade is an error that names the file", "[detect][eyeclassifier]") {
+    const auto missing = EyeClassifier::load("/nonexistent/eye.xml");
+    REQUIRE_FALSE(missing.ok());
+    CHECK_THAT(missing.error().message, Catch::Contains("/nonexistent/eye.xml"));
+    EyeCheckConfig config;
+    config.cascadePath = "/nonexistent/eye.xml";
+    CHECK_FALSE(threadEyeClassifier(config).ok());
+}
