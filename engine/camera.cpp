@@ -52,4 +52,9 @@ Camera frameBox(const glm::vec3& lo, const glm::vec3& hi, View view, float aspec
     return c;
 }
 
+float pixelsPerUnit(const Camera& camera, const glm::vec3& point, float viewportHeight) {
+    const float depth = std::max(-(camera.view * glm::vec4(point, 1.0f)).z, 1e-6f);
+    return std::abs(camera.projection[1][1]) * viewportHeight * 0.5f / depth;
+}
+
 }  // namespace mf

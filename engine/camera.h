@@ -30,4 +30,7 @@ struct Camera {
 // 90 % of the smaller image side.
 Camera frameBox(const glm::vec3& lo, const glm::vec3& hi, View view, float aspect);
 
+// How many pixels of a viewport `viewportHeight` high a unit length spans at `point`, facing the camera.
+float pixelsPerUnit(const Camera& camera, const glm::vec3& point, float viewportHeight);
+
 }  // namespace mf

@@ -33,6 +33,8 @@ uint32_t groups(size_t count) {
 // Each surface's grid rows in blocks of about kPointsPerBlock points, the surfaces without the
 // degenerate-normal rule first, so that each pipeline variant takes one dispatch over its blocks.
 void ComputeEvaluator::planBlocks(std::span<const int> firstParameters) {
+    blocks_.clear();
+    runs_.clear();
     for (int rule : {0, 1})
         for (int s = 0; s < model_.surfaceCount(); ++s) {
             if ((needsDegenerateRule(model_.surface(s)) ? 1 : 0) != rule) continue;
@@ -50,38 +52,11 @@ void ComputeEvaluator::planBlocks(std::span<const int> firstParameters) {
 Result<std::unique_ptr<ComputeEvaluator>> ComputeEvaluator::create(Context& context, const GpuModel& model, int grid) {
     if (grid < 2 || grid > 1024) return Error{"grid " + std::to_string(grid) + " is outside 2..1024"};
     std::unique_ptr<ComputeEvaluator> e(new ComputeEvaluator(context, model));
-    e->grid_ = planComputeGrid(model.createdSurfaces(), model.patches(), model.seams(), grid);
-    std::vector<float> parameters;
-    for (const SurfaceGrid& g : e->grid_.surfaces) {
-        parameters.insert(parameters.end(), g.u.begin(), g.u.end());
-        parameters.insert(parameters.end(), g.v.begin(), g.v.end());
-    }
-    std::vector<int> firstParameters;
-    for (size_t s = 0, first = 0; s < e->grid_.surfaces.size(); ++s) {
-        firstParameters.push_back(static_cast<int>(first));
-        first += e->grid_.surfaces[s].u.size() + e->grid_.surfaces[s].v.size();
-    }
-    e->planBlocks(firstParameters);
-    const auto& copies = e->grid_.seamCopies;
-    static_assert(sizeof(copies[0]) == 2 * sizeof(int));  // seam_copy.comp's ivec2
-    constexpr VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-    e->vertices_ = Buffer(context, static_cast<VkDeviceSize>(e->vertexCount()) * sizeof(gpu::GpuVertex),
-                          storage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, MemoryUse::GpuOnly);
-    // Row and column bases, indexed like the parameter table.
-    e->columns_ = Buffer(context, parameters.size() * sizeof(gpu::GpuBasisColumn), storage, MemoryUse::GpuOnly);
-    e->parameters_ = Buffer(context, parameters.size() * sizeof(float), storage, MemoryUse::GpuOnly);
-    e->parameters_.upload(0, std::as_bytes(std::span(parameters)));
-    e->copies_ = Buffer(context, std::max<size_t>(copies.size(), 1) * sizeof(copies[0]), storage, MemoryUse::GpuOnly);
-    if (!copies.empty()) e->copies_.upload(0, std::as_bytes(std::span(copies)));
-    e->blockTable_ = Buffer(context, e->blocks_.size() * sizeof(gpu::GpuGridBlock), storage, MemoryUse::GpuOnly);
-    e->blockTable_.upload(0, std::as_bytes(std::span(e->blocks_)));
     const VkDevice device = context.device();
     e->outputLayout_ = createStorageSetLayout(device, kOutputBindings, VK_SHADER_STAGE_COMPUTE_BIT);
-
     const VkDescriptorSetLayout layouts[2] = {model.setLayout(), e->outputLayout_.get()};
     const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(TabulationConstants)};
     e->pipelineLayout_ = createPipelineLayout(device, layouts, std::span(&push, 1));
-    const VkPipelineLayout pipelineLayout = e->pipelineLayout_.get();
 
     auto pipeline = [&](std::span<const uint32_t> code, bool rule) {
         const vk::UniqueShaderModule module = createShaderModule(device, code);
@@ -92,7 +67,7 @@ Result<std::unique_ptr<ComputeEvaluator>> ComputeEvaluator::create(Context& cont
         pipelineInfo.stage.module = module.get();
         pipelineInfo.stage.pName = "main";
         pipelineInfo.stage.pSpecializationInfo = &constant.info;
-        pipelineInfo.layout = pipelineLayout;
+        pipelineInfo.layout = e->pipelineLayout_.get();
         VkPipeline created = VK_NULL_HANDLE;
         vk::check(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &created),
                   "vkCreateComputePipelines");
@@ -101,30 +76,57 @@ Result<std::unique_ptr<ComputeEvaluator>> ComputeEvaluator::create(Context& cont
     e->pipelines_[0] = pipeline(evaluate_grid_comp, false);
     e->pipelines_[1] = pipeline(evaluate_grid_comp, true);
     e->seamCopy_ = pipeline(seam_copy_comp, false);
-    const vk::UniquePipeline tabulate = pipeline(tabulate_columns_comp, false);
+    e->tabulate_ = pipeline(tabulate_columns_comp, false);
+    if (Status s = e->setGrid(grid); !s) return s.error();
+    return e;
+}
+
+Status ComputeEvaluator::setGrid(int grid) {
+    if (grid < 2 || grid > 1024) return Error{"grid " + std::to_string(grid) + " is outside 2..1024"};
+    grid_ = planComputeGrid(model_.createdSurfaces(), model_.patches(), model_.seams(), grid);
+    std::vector<float> parameters;
+    std::vector<int> firstParameters;
+    for (const SurfaceGrid& g : grid_.surfaces) {
+        firstParameters.push_back(static_cast<int>(parameters.size()));
+        parameters.insert(parameters.end(), g.u.begin(), g.u.end());
+        parameters.insert(parameters.end(), g.v.begin(), g.v.end());
+    }
+    planBlocks(firstParameters);
+    const auto& copies = grid_.seamCopies;
+    static_assert(sizeof(copies[0]) == 2 * sizeof(int));  // seam_copy.comp's ivec2
+    constexpr VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+    vertices_ = Buffer(context_, static_cast<VkDeviceSize>(vertexCount()) * sizeof(gpu::GpuVertex),
+                       storage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, MemoryUse::GpuOnly);
+    // Row and column bases, indexed like the parameter table.
+    columns_ = Buffer(context_, parameters.size() * sizeof(gpu::GpuBasisColumn), storage, MemoryUse::GpuOnly);
+    parameters_ = Buffer(context_, parameters.size() * sizeof(float), storage, MemoryUse::GpuOnly);
+    parameters_.upload(0, std::as_bytes(std::span(parameters)));
+    copies_ = Buffer(context_, std::max<size_t>(copies.size(), 1) * sizeof(copies[0]), storage, MemoryUse::GpuOnly);
+    if (!copies.empty()) copies_.upload(0, std::as_bytes(std::span(copies)));
+    blockTable_ = Buffer(context_, blocks_.size() * sizeof(gpu::GpuGridBlock), storage, MemoryUse::GpuOnly);
+    blockTable_.upload(0, std::as_bytes(std::span(blocks_)));
 
     const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kOutputBindings};
-    e->output_ = allocateDescriptorSet(device, layouts[1], std::span(&poolSize, 1));
-    const Buffer* output[kOutputBindings] = {&e->vertices_, &e->columns_, &e->parameters_, &e->copies_,
-                                             &e->blockTable_};
-    writeStorageSet(device, e->output_.set, output);
+    output_ = allocateDescriptorSet(context_.device(), outputLayout_.get(), std::span(&poolSize, 1));
+    const Buffer* output[kOutputBindings] = {&vertices_, &columns_, &parameters_, &copies_, &blockTable_};
+    writeStorageSet(context_.device(), output_.set, output);
 
-    // The grid columns' v-bases depend on the knots and the grid only, which never change: one
-    // tabulation serves every evaluation.
-    context.runOnce([&](VkCommandBuffer cmd) {
+    // The grid rows' and columns' bases depend on the knots and the grid only, which never change:
+    // one tabulation serves every evaluation.
+    context_.runOnce([&](VkCommandBuffer cmd) {
         GpuModel::recordUploadBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tabulate.get());
-        const VkDescriptorSet sets[2] = {model.descriptorSet(), e->output_.set};
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout, 0, 2, sets, 0, nullptr);
-        for (int s = 0; s < model.surfaceCount(); ++s) {
-            const SurfaceGrid& g = e->grid_.surfaces[static_cast<size_t>(s)];
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tabulate_.get());
+        const VkDescriptorSet sets[2] = {model_.descriptorSet(), output_.set};
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 2, sets, 0, nullptr);
+        for (int s = 0; s < model_.surfaceCount(); ++s) {
+            const SurfaceGrid& g = grid_.surfaces[static_cast<size_t>(s)];
             const TabulationConstants push{s, static_cast<int>(g.u.size()), static_cast<int>(g.v.size()),
                                            firstParameters[static_cast<size_t>(s)]};
-            vkCmdPushConstants(cmd, pipelineLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+            vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
             vkCmdDispatch(cmd, groups(g.u.size() + g.v.size()), 1, 1);
         }
     });
-    return e;
+    return {};
 }
 
 void ComputeEvaluator::record(VkCommandBuffer cmd, std::span<const char> only) const {

@@ -15,6 +15,10 @@ namespace mf {
 class ComputeEvaluator {
 public:
     static Result<std::unique_ptr<ComputeEvaluator>> create(Context& context, const GpuModel& model, int grid);
+    // Re-plans for another grid (2..1024), keeping the pipelines, whose creation costs lavapipe
+    // about half a second: new buffers and descriptor set, the bases tabulated again (submits and
+    // waits). Nothing may use the old vertices any more; renderers of them must be recreated.
+    Status setGrid(int grid);
 
     // Records the dispatch, with barriers: uploads before it, and after it its vertices visible to
     // vertex input, shader reads, transfers and the host.
@@ -49,7 +53,7 @@ private:
     Buffer parameters_;  // every surface's u, then v samples (float)
     Buffer copies_;      // grid_.seamCopies
     Buffer blockTable_;  // blocks_
-    vk::UniquePipeline seamCopy_;
+    vk::UniquePipeline seamCopy_, tabulate_;
     vk::UniqueDescriptorSetLayout outputLayout_;
     vk::UniquePipelineLayout pipelineLayout_;
     vk::UniquePipeline pipelines_[2];  // without and with the degenerate-normal rule

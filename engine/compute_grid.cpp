@@ -127,6 +127,7 @@ double chooseSpacing(const Directions& directions, const SpanClasses& classes, d
 // Every surface's samples at spacing h, recording each span's steps and first sample.
 ComputeGrid layGrids(Directions& directions, const SpanClasses& classes, double h) {
     ComputeGrid out;
+    out.spacing = h;
     for (size_t s = 0; s < directions.size(); s += 2) {
         SurfaceGrid g;
         for (int d = 0; d < 2; ++d) {
@@ -221,6 +222,26 @@ ComputeGrid planComputeGrid(std::span<const Surface<double>> surfaces, std::span
     ComputeGrid out = layGrids(directions, classes, h);
     addSeamCopies(out, directions, patches, seams);
     return out;
+}
+
+std::vector<double> ladderSpacings(std::span<const Surface<double>> surfaces, std::span<const gpu::GpuPatch> patches,
+                                   std::span<const gpu::GpuPatchSeams> seams) {
+    Directions directions = measureSpans(surfaces);
+    const SpanClasses classes = classifySpans(directions, patches, seams);
+    std::vector<double> out;
+    for (int grid : kComputeGridLadder) out.push_back(chooseSpacing(directions, classes, double(surfaces.size()) * grid * grid));
+    return out;
+}
+
+int adaptiveComputeGrid(std::span<const double> spacings, double pixelsPerUnit, double edgePixels, int current) {
+    const std::span<const int> ladder(kComputeGridLadder);
+    for (size_t k = 0; k < ladder.size() && k < spacings.size(); ++k)
+        if (ladder[k] == current && spacings[k] * pixelsPerUnit <= 1.1 * edgePixels &&
+            spacings[k] * pixelsPerUnit >= edgePixels / 1.5)
+            return current;
+    for (size_t k = 0; k < ladder.size() && k < spacings.size(); ++k)
+        if (spacings[k] * pixelsPerUnit <= edgePixels) return ladder[k];
+    return ladder.back();
 }
 
 }  // namespace mf

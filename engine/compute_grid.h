@@ -30,10 +30,27 @@ struct ComputeGrid {
     std::vector<SurfaceGrid> surfaces;
     std::vector<std::pair<int, int>> seamCopies;  // (vertex, the vertex whose position it takes)
     int vertexCount = 0;
+    double spacing = 0;  // h, in the model's units
 };
 
 // patches and seams: GpuModel's for these surfaces.
 ComputeGrid planComputeGrid(std::span<const Surface<double>> surfaces, std::span<const gpu::GpuPatch> patches,
                             std::span<const gpu::GpuPatchSeams> seams, int grid);
+
+// The editor's default target for adaptiveComputeGrid: samples about this many pixels apart.
+inline constexpr double kDefaultComputeEdgePixels = 10.0;
+
+// The grids an adaptive density chooses from, coarse to fine (steps of 1.2-1.4 in spacing).
+inline constexpr int kComputeGridLadder[] = {9, 13, 17, 21, 25, 33, 41, 49, 65, 81, 97, 129};
+
+// The spacing planComputeGrid chooses for each grid of kComputeGridLadder.
+std::vector<double> ladderSpacings(std::span<const Surface<double>> surfaces, std::span<const gpu::GpuPatch> patches,
+                                   std::span<const gpu::GpuPatchSeams> seams);
+
+// The coarsest grid of the ladder whose samples appear at most edgePixels apart on screen, where a
+// model unit spans pixelsPerUnit pixels (the finest grid where none does). `current`, a grid in
+// use, is kept while its samples appear between edgePixels / 1.5 and 1.1 edgePixels apart, so
+// that small zooms do not re-plan.
+int adaptiveComputeGrid(std::span<const double> spacings, double pixelsPerUnit, double edgePixels, int current = 0);
 
 }  // namespace mf

@@ -31,7 +31,12 @@ Result<std::unique_ptr<HeadlessPlayer>> HeadlessPlayer::create(Context& context,
     frame.lighting = settings.lighting;
     p->renderer_->update(frame);
     if (settings.computeGrid > 0) {
-        auto evaluator = ComputeEvaluator::create(context, *p->model_, settings.computeGrid);
+        p->grid_ = settings.computeGrid;
+        if (settings.computeEdgePixels > 0)
+            p->grid_ = adaptiveComputeGrid(ladderSpacings(surfaces, p->model_->patches(), p->model_->seams()),
+                                           pixelsPerUnit(frame.camera, (lo + hi) * 0.5f, float(settings.height)),
+                                           settings.computeEdgePixels);
+        auto evaluator = ComputeEvaluator::create(context, *p->model_, p->grid_);
         if (!evaluator) return evaluator.error();
         p->evaluator_ = std::move(*evaluator);
         auto mesh = MeshRenderer::create(context, *p->evaluator_, p->target_->renderPass(), p->target_->samples());

@@ -24,6 +24,9 @@ struct PlayerSettings {
     // > 0: the compute path, each surface on a computeGrid x computeGrid grid (25: the editing
     // default); 0: the tessellation path with `tessellation`.
     int computeGrid = 25;
+    // > 0 (with computeGrid > 0): the grid the editor's adaptive density picks for this view, its
+    // samples about this many pixels apart (engine/compute_grid.h's adaptiveComputeGrid).
+    float computeEdgePixels = 0;
     Tessellation tessellation{0, 16.0f, 64};  // adaptive, 16 px edges
     Lighting lighting;
     float background[4] = {0.03f, 0.035f, 0.045f, 1.0f};
@@ -40,6 +43,7 @@ public:
     int unitCount() const { return blender_ ? blender_->targetCount() : 0; }
     int width() const { return settings_.width; }
     int height() const { return settings_.height; }
+    int computeGrid() const { return grid_; }  // 0: the tessellation path
 
     // One weight per unit. Writes them for the next frame (the previous frame has finished: every
     // frame waits for its submission).
@@ -58,6 +62,7 @@ private:
     std::unique_ptr<SurfaceRenderer> renderer_;
     std::unique_ptr<ComputeEvaluator> evaluator_;  // the compute path (computeGrid > 0)
     std::unique_ptr<MeshRenderer> mesh_;
+    int grid_ = 0;
 };
 
 }  // namespace mf

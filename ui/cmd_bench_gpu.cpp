@@ -10,6 +10,7 @@
 #include "ui/cli/args.h"
 #include "ui/commands.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -20,7 +21,6 @@ namespace {
 
 constexpr int kGrid = 512;        // compute and CPU grid per surface, as bench cpu-eval
 constexpr int kEditGrid = 64;     // the compute grid an editor would use per surface
-constexpr int kDefaultGrid = 25;  // the editor's default: the compute path, 25 x 25 per surface
 constexpr int kEditorSamples = 1;  // the editor's window: one sample per pixel (engine/swapchain.cpp)
 constexpr int kRenderSamples = 4;  // mimicface render and play: MSAA 4x
 
@@ -32,16 +32,24 @@ struct RenderFigure {
     uint64_t triangles, evaluations;
 };
 
-// The editing default: a camera-only frame of the compute path at the editor's grid.
+// The editing default: the compute path at the editor's adaptive grid for this view (samples about
+// kDefaultComputeEdgePixels apart on screen), one sample per pixel, only drawn (the camera moved).
+int gDefaultGrid = 0;
 bool isDefault(const RenderFigure& f) {
-    return f.path == "compute" && f.level == kDefaultGrid && f.samples == kEditorSamples;
+    return f.path == "compute" && f.level == gDefaultGrid && f.samples == kEditorSamples;
+}
+
+Camera benchCamera(std::span<const Surface<double>> surfaces, glm::vec3& centre) {
+    glm::vec3 lo, hi;
+    controlBox(surfaces, lo, hi);
+    centre = (lo + hi) * 0.5f;
+    return frameBox(lo, hi, View::ThreeQuarter, 1280.0f / 720.0f);
 }
 
 FrameSettings benchFrameSettings(const OffscreenTarget& target, std::span<const Surface<double>> surfaces) {
-    glm::vec3 lo, hi;
-    controlBox(surfaces, lo, hi);
     FrameSettings frame;
-    frame.camera = frameBox(lo, hi, View::ThreeQuarter, 1280.0f / 720.0f);
+    glm::vec3 centre;
+    frame.camera = benchCamera(surfaces, centre);
     frame.viewport = target.extent();
     return frame;
 }
@@ -119,8 +127,9 @@ int benchGpu(CommandArgs args) {
                      "surface) against the CPU grid evaluator (float, one thread) on the same points; the time\n"
                      "from a control-point edit to the evaluated result; frames at 1280 x 720 as the editor draws\n"
                      "them (one sample per pixel): tessellated at fixed levels 4, 8, 16, 32 and adaptive (16 px\n"
-                     "edges), and on compute grids 17, 25 (the editing default), 33 and 65, with triangles per\n"
-                     "frame; the default and an empty frame again with MSAA 4x, as mimicface render draws them.\n"
+                     "edges), and on compute grids 17, 25, 33, 65 and the editor's adaptive grid for this view\n"
+                     "(the editing default), with triangles per frame; the default and an empty frame again\n"
+                     "with MSAA 4x, as mimicface render draws them.\n"
                      "MODEL defaults to the generic face, else issue 2's 8 x 8 benchmark surface.");
     parser.positional("MODEL", "a .zsm surface model", &modelPath, false);
     parser.option("device", "NAME|INDEX", "Vulkan device", &device);
@@ -189,8 +198,15 @@ int benchGpu(CommandArgs args) {
         if (target) frames.push_back(timeFrames(c, **target, "empty", 0, {}, [](VkCommandBuffer) {}));
     }
     for (int level : {4, 8, 16, 32, 0}) frames.push_back(benchTessellation(c, **model, surfaces, level, kEditorSamples));
-    for (int grid : {17, kDefaultGrid, 33, 65}) add(benchCompute(c, **model, surfaces, grid, kEditorSamples));
-    add(benchCompute(c, **model, surfaces, kDefaultGrid, kRenderSamples));
+    glm::vec3 centre;
+    const float pixels = pixelsPerUnit(benchCamera(surfaces, centre), centre, 720.0f);
+    gDefaultGrid = adaptiveComputeGrid(ladderSpacings(surfaces, (*model)->patches(), (*model)->seams()), pixels,
+                                       kDefaultComputeEdgePixels);
+    std::vector<int> grids = {17, 25, 33, 65};
+    if (std::find(grids.begin(), grids.end(), gDefaultGrid) == grids.end()) grids.push_back(gDefaultGrid);
+    std::sort(grids.begin(), grids.end());
+    for (int grid : grids) add(benchCompute(c, **model, surfaces, grid, kEditorSamples));
+    add(benchCompute(c, **model, surfaces, gDefaultGrid, kRenderSamples));
 
     if (json) {
         JsonWriter out;
@@ -199,6 +215,7 @@ int benchGpu(CommandArgs args) {
         out.key("patches").value((*model)->patchCount()).key("grid").value(kGrid);
         out.key("compute_pts_per_s").value(points / gpuTime.medianSeconds);
         out.key("cpu_grid_pts_per_s").value(points / cpuTime.medianSeconds);
+        out.key("default_grid").value(gDefaultGrid).key("default_sample_pixels").value(kDefaultComputeEdgePixels);
         out.key("edit_grid").value(kEditGrid).key("edit_to_result_ms").value(editTime.medianSeconds * 1e3);
         out.key("render").beginArray();
         for (const RenderFigure& f : frames) {

@@ -1,7 +1,7 @@
 // mimicface bench playback: expression playback as the editor does it, headless: per frame the
 // timeline evaluated for every unit, the weights uploaded, the control nets blended on the GPU and
-// the face drawn as the editor draws it by default (the compute path, 25 x 25 per surface, one
-// sample per pixel) at 1280 x 720 (no readback, as a window presents); and the same with MSAA 4x,
+// the face drawn as the editor draws it by default (the compute path at its adaptive grid for the
+// front view, one sample per pixel) at 1280 x 720 (no readback, as a window presents); and the same with MSAA 4x,
 // as mimicface play renders its frames.
 
 #include "core/io/expression_file.h"
@@ -40,7 +40,7 @@ int benchPlayback(CommandArgs args) {
     ArgParser parser("bench playback",
                      "Plays a Live Link Face capture on the face with all expression units as GPU morph targets:\n"
                      "frames per second (timeline evaluation, weight upload, blend, the editing default's compute\n"
-                     "path at 25 x 25 per surface, 1280 x 720, one sample per pixel as the editor's window,\n"
+                     "path at its adaptive grid, 1280 x 720, one sample per pixel as the editor's window,\n"
                      "offscreen, submit and wait; median of >= 7 runs) against the same frame without morphing\n"
                      "and with MSAA 4x (as mimicface play renders), and the CPU cost per frame of evaluating the\n"
                      "timeline for every unit and uploading the weights.");
@@ -70,8 +70,9 @@ int benchPlayback(CommandArgs args) {
     if (!context) return fail(context.error().message);
     Context& c = **context;
     const std::vector<Surface<double>> surfaces = surfacesOf(*model);
-    PlayerSettings settings;  // 1280 x 720, compute 25 x 25: the editing default
-    settings.samples = 1;     // as the editor's window
+    PlayerSettings settings;  // 1280 x 720, the compute path at the editor's adaptive grid
+    settings.computeEdgePixels = float(kDefaultComputeEdgePixels);
+    settings.samples = 1;  // as the editor's window
     PlayerSettings msaaSettings = settings;
     msaaSettings.samples = 4;
     const std::vector<DeltaNet> deltas = concatenatedDeltas(*set);
@@ -127,7 +128,7 @@ int benchPlayback(CommandArgs args) {
         out.key("units").value(static_cast<int>(set->units.size())).key("tracks").value(timeline.trackCount());
         out.key("animated_tracks").value(active).key("capture_frames").value(capture->frames);
         out.key("width").value(settings.width).key("height").value(settings.height).key("path").value("compute");
-        out.key("grid").value(settings.computeGrid).key("samples").value(settings.samples);
+        out.key("grid").value((*player)->computeGrid()).key("samples").value(settings.samples);
         out.key("playback_fps").value(1.0 / frame.medianSeconds).key("frame_ms").value(frameMs);
         out.key("frame_best_ms").value(frame.bestSeconds * 1e3).key("neutral_frame_ms").value(neutralMs);
         out.key("msaa4_playback_fps").value(1.0 / msaaFrame.medianSeconds);
@@ -141,8 +142,8 @@ int benchPlayback(CommandArgs args) {
     std::printf("bench playback on %s: %zu units, capture %s (%d frames, %d animated tracks)\n", c.deviceName().c_str(),
                 set->units.size(), capturePath.c_str(), capture->frames, active);
     std::printf("  playback            %7.1f fps (%.2f ms per frame, best %.2f; 1280x720, compute %d x %d, 1 sample)\n",
-                1.0 / frame.medianSeconds, frameMs, frame.bestSeconds * 1e3, settings.computeGrid,
-                settings.computeGrid);
+                1.0 / frame.medianSeconds, frameMs, frame.bestSeconds * 1e3, (*player)->computeGrid(),
+                (*player)->computeGrid());
     std::printf("  with MSAA 4x        %7.1f fps (%.2f ms per frame)\n", 1.0 / msaaFrame.medianSeconds,
                 msaaFrame.medianSeconds * 1e3);
     std::printf("  neutral, no morphs  %7.1f fps (%.2f ms per frame)\n", 1.0 / neutral.medianSeconds, neutralMs);

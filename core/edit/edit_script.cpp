@@ -13,7 +13,7 @@ namespace {
 
 using Kind = ControlPointRef::Kind;
 
-constexpr std::array<std::pair<std::string_view, ScriptOp>, 19> kOps = {{
+constexpr std::array<std::pair<std::string_view, ScriptOp>, 20> kOps = {{
     {"select", ScriptOp::Select},
     {"select-add", ScriptOp::SelectAdd},
     {"select-pixel", ScriptOp::SelectPixel},
@@ -28,6 +28,7 @@ constexpr std::array<std::pair<std::string_view, ScriptOp>, 19> kOps = {{
     {"save", ScriptOp::Save},
     {"screenshot", ScriptOp::Screenshot},
     {"view", ScriptOp::View},
+    {"zoom", ScriptOp::Zoom},
     {"resize", ScriptOp::Resize},
     {"wait-frames", ScriptOp::WaitFrames},
     {"expression", ScriptOp::Expression},
@@ -255,6 +256,13 @@ void parseCommand(LineParser& p, ScriptCommand& c) {
             if (!found) p.error = "view: '" + std::string(p.word(1)) + "' is not front, left, right, top or 3q";
             break;
         }
+        case ScriptOp::Zoom:
+            if (!p.expectArguments(1, 1, "FACTOR")) break;
+            if (const auto f = parseNumber(p.word(1)); !f || !(*f >= 0.01 && *f <= 100.0))
+                p.error = "zoom: factor '" + std::string(p.word(1)) + "' is not a number in [0.01, 100]";
+            else
+                c.number = *f;
+            break;
         case ScriptOp::Resize:
             if (p.expectArguments(2, 2, "W H")) {
                 c.width = p.integer(1, "width", 1, 16384);

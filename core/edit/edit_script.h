@@ -57,6 +57,7 @@ enum class ScriptOp {
     Save,        // path (may be empty)
     Screenshot,  // path
     View,        // view
+    Zoom,        // number (the factor: > 1 moves closer)
     Resize,      // width, height
     WaitFrames,  // count
     Expression,  // path (the unit's name), number (its weight)

@@ -191,6 +191,10 @@ Status ScriptRunner::run(const ScriptCommand& c, ScriptStep& outcome) {
             if (Status s = view_->setView(c.view); !s) return s;
             view_->log(where(c) + ": " + std::string(standardViewName(c.view)));
             return {};
+        case ScriptOp::Zoom:
+            if (Status s = view_->zoom(c.number); !s) return s;
+            view_->log(where(c) + ": zoom " + formatNumber(c.number));
+            return {};
         case ScriptOp::Resize:
             if (Status s = view_->resize(c.width, c.height); !s) return s;
             view_->log(where(c) + ": " + std::to_string(c.width) + " x " + std::to_string(c.height));

@@ -30,6 +30,8 @@ public:
     // The camera now (projection * view, Vulkan clip space) and the viewport in window pixels.
     virtual ViewTransform viewTransform() const = 0;
     virtual Status setView(StandardView view) = 0;
+    // factor > 1 moves the camera closer; views without a camera refuse.
+    virtual Status zoom(double /*factor*/) { return Error{"this view cannot zoom"}; }
     virtual Status resize(int width, int height) = 0;
     // Renders the current state and writes it to `path` (PNG).
     virtual Status screenshot(const std::string& path) = 0;

@@ -36,3 +36,18 @@ TEST_CASE("views look from the documented sides, +y up on screen", "[engine][cam
     CHECK(parseView("3q").ok());
     CHECK(parseView("back").error().message == "unknown view 'back' (front, left, right, top, 3q)");
 }
+
+TEST_CASE("pixelsPerUnit is the screen length of a unit segment facing the camera", "[engine][camera]") {
+    const glm::vec3 lo(-9, -12, -2), hi(9, 10, 11);
+    for (View view : {View::Front, View::ThreeQuarter}) {
+        const Camera c = frameBox(lo, hi, view, 16.0f / 9.0f);
+        const glm::vec3 right = glm::vec3(glm::inverse(c.view)[0]);  // the camera's +x in world space
+        for (const glm::vec3& p : {(lo + hi) * 0.5f, lo, hi}) {
+            const glm::vec4 a = c.viewProjection() * glm::vec4(p - right * 0.5f, 1.0f);
+            const glm::vec4 b = c.viewProjection() * glm::vec4(p + right * 0.5f, 1.0f);
+            // Normalised device x spans 2 over the width, 720 * 16 / 9 pixels.
+            const float pixels = (b.x / b.w - a.x / a.w) * 0.5f * 720.0f * 16.0f / 9.0f;
+            CHECK(pixelsPerUnit(c, p, 720.0f) == Approx(pixels).epsilon(1e-3));
+        }
+    }
+}

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstring>
 #include <tuple>
 
 using namespace mf;
@@ -96,6 +97,55 @@ TEST_CASE("an edit uploads its range and the next evaluation reflects it", "[eng
     CHECK(parity.maxPositionError <= 2e-6);
     CHECK(parity.maxNormalDegrees <= 0.01);
     test::requireNoValidationErrors(*context);
+}
+
+TEST_CASE("re-planning an evaluator for another grid equals creating it at that grid", "[engine][compute-evaluator]") {
+    auto context = test::gpuTestContext();
+    const auto surfaces = test::sheetModel();
+    auto model = GpuModel::create(*context, surfaces);
+    auto replanned = ComputeEvaluator::create(*context, **model, 9);
+    auto fresh = ComputeEvaluator::create(*context, **model, 33);
+    REQUIRE(replanned.ok());
+    REQUIRE(fresh.ok());
+    (*replanned)->evaluate();
+    REQUIRE((*replanned)->setGrid(33).ok());
+    CHECK_FALSE((*replanned)->setGrid(1).ok());  // refused, the plan kept
+    (*replanned)->evaluate();
+    (*fresh)->evaluate();
+    REQUIRE((*replanned)->vertexCount() == (*fresh)->vertexCount());
+    const auto a = (*replanned)->readVertices(), b = (*fresh)->readVertices();
+    CHECK(std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0);
+    const test::Parity parity = compare(surfaces, **replanned);
+    CHECK(parity.maxPositionError <= 2e-6);
+    test::requireNoValidationErrors(*context);
+}
+
+TEST_CASE("the adaptive grid is the coarsest of the ladder dense enough on screen, kept over small zooms",
+          "[engine][compute-grid]") {
+    auto context = test::gpuTestContext();
+    const auto surfaces = test::sheetModel();
+    auto model = GpuModel::create(*context, surfaces);
+    const std::vector<double> spacings = ladderSpacings(surfaces, (*model)->patches(), (*model)->seams());
+    const std::span<const int> ladder(kComputeGridLadder);
+    REQUIRE(spacings.size() == ladder.size());
+    for (size_t k = 0; k < ladder.size(); ++k) {  // planComputeGrid's own spacing, finer up the ladder
+        CHECK(spacings[k] == planComputeGrid(surfaces, (*model)->patches(), (*model)->seams(), ladder[k]).spacing);
+        if (k > 0) CHECK(spacings[k] < spacings[k - 1]);
+    }
+    const double edge = 10.0;
+    for (size_t k = 0; k < ladder.size(); ++k) {
+        // Where grid k's samples appear exactly `edge` apart, it is chosen; a little closer, the next.
+        const double pixelsPerUnit = edge / spacings[k];
+        CHECK(adaptiveComputeGrid(spacings, pixelsPerUnit, edge) == ladder[k]);
+        if (k + 1 < ladder.size()) CHECK(adaptiveComputeGrid(spacings, pixelsPerUnit * 1.01, edge) == ladder[k + 1]);
+        // Kept while its samples appear between edge / 1.5 and 1.1 edge apart.
+        CHECK(adaptiveComputeGrid(spacings, pixelsPerUnit * 1.05, edge, ladder[k]) == ladder[k]);
+        CHECK(adaptiveComputeGrid(spacings, pixelsPerUnit / 1.4, edge, ladder[k]) == ladder[k]);
+        if (k + 1 < ladder.size()) CHECK(adaptiveComputeGrid(spacings, pixelsPerUnit * 1.2, edge, ladder[k]) != ladder[k]);
+        if (k > 0) CHECK(adaptiveComputeGrid(spacings, pixelsPerUnit / 1.6, edge, ladder[k]) != ladder[k]);
+    }
+    CHECK(adaptiveComputeGrid(spacings, 1e9, edge) == ladder.back());  // the finest where none suffices
+    CHECK(adaptiveComputeGrid(spacings, 1e-9, edge) == ladder.front());
 }
 
 TEST_CASE("the GPU model refuses what it cannot hold", "[engine][gpu-model]") {

@@ -175,18 +175,42 @@ Status Editor::createGpuModel() {
                                             false, kFramesInFlight);
     if (!renderer) return renderer.error();
     surfaceRenderer_ = std::move(*renderer);
-    if (Status s = createComputePath(); !s) return s;
+    resetComputePath();
     return createMorphBlender();
 }
 
-Status Editor::createComputePath() {
+void Editor::resetComputePath() {
     meshRenderer_.reset();
     evaluator_.reset();
-    if (!gpuModel_) return {};
-    meshGrid_ = std::clamp(settings_.computeGrid, 2, 257);
-    auto evaluator = ComputeEvaluator::create(*context_, *gpuModel_, meshGrid_);
-    if (!evaluator) return evaluator.error();
-    evaluator_ = std::move(*evaluator);
+    meshGrid_ = 0;
+    ladderSpacings_.clear();
+    if (gpuModel_)
+        ladderSpacings_ = ladderSpacings(gpuModel_->createdSurfaces(), gpuModel_->patches(), gpuModel_->seams());
+}
+
+Status Editor::setComputeGrid(int grid) {
+    vkDeviceWaitIdle(context_->device());
+    meshRenderer_.reset();
+    if (evaluator_) {
+        if (Status s = evaluator_->setGrid(grid); !s) return s;
+    } else {
+        auto evaluator = ComputeEvaluator::create(*context_, *gpuModel_, grid);
+        if (!evaluator) return evaluator.error();
+        evaluator_ = std::move(*evaluator);
+    }
+    meshGrid_ = grid;
+    return createMeshRenderer();
+}
+
+int Editor::wantedComputeGrid() const {
+    if (!settings_.adaptiveComputeGrid || ladderSpacings_.empty()) return std::clamp(settings_.computeGrid, 2, 257);
+    const float height = float(swapchain_->extent().height);
+    const double modelPixels = pixelsPerUnit(camera_.camera(aspect()), camera_.target(), height) * modelScale_;
+    return adaptiveComputeGrid(ladderSpacings_, modelPixels, settings_.computeEdgePixels, meshGrid_);
+}
+
+Status Editor::createMeshRenderer() {
+    log("compute grid " + std::to_string(meshGrid_) + " (" + std::to_string(evaluator_->vertexCount()) + " vertices)");
     auto mesh =
         MeshRenderer::create(*context_, *evaluator_, swapchain_->renderPass(), VK_SAMPLE_COUNT_1_BIT, kFramesInFlight);
     if (!mesh) return mesh.error();
@@ -300,7 +324,7 @@ int Editor::run() {
             << ", \"idle_frame_ms_median\": " << median(stats_.idleMs) << ", \"edit_frames\": " << stats_.editMs.size()
             << ", \"edit_frame_ms_median\": " << median(stats_.editMs)
             << ", \"edit_to_done_ms_median_upper_bound\": " << median(stats_.latencyMs)
-            << ", \"edit_to_displayed_frames\": 1}\n";
+            << ", \"edit_to_displayed_frames\": 1, \"compute_grid\": " << meshGrid_ << "}\n";
     }
     if (context_->validationEnabled() && context_->validation().errors > 0) {
         std::fprintf(stderr, "mimicface edit: %d validation errors; the first: %s\n", context_->validation().errors,
@@ -345,10 +369,9 @@ Status Editor::drawFrame(bool capture) {
         blendNeeded_ = meshStale_ = true;
         staleSurfaces_.clear();  // a blend moves every surface
     }
-    if (meshRenderer_ && settings_.computeGrid != meshGrid_) {  // changed in the view panel
-        vkDeviceWaitIdle(device);
-        if (Status s = createComputePath(); !s) setMessage(s.message(), true);
-    }
+    // The compute path, created or re-planned for the panel's grid or, with the adaptive grid, a zoom.
+    if (settings_.computePath && gpuModel_ && wantedComputeGrid() != meshGrid_)
+        if (Status s = setComputeGrid(wantedComputeGrid()); !s) setMessage(s.message(), true);
 
     uint32_t image = 0;
     VkResult acquired =
@@ -534,6 +557,11 @@ Status Editor::setView(StandardView view) {
     glm::vec3 lo, hi;
     boundingBox(document_.logicalPositions(), lo, hi);
     camera_.frame(lo, hi, engineView(view));
+    return {};
+}
+
+Status Editor::zoom(double factor) {
+    camera_.zoom(static_cast<float>(factor));
     return {};
 }
 

@@ -64,6 +64,7 @@ public:
     // ScriptView: the scripted mode's window-side commands.
     ViewTransform viewTransform() const override;
     Status setView(StandardView view) override;
+    Status zoom(double factor) override;
     Status resize(int width, int height) override;
     Status screenshot(const std::string& path) override;
     double pickRadius() const override { return kPickRadius; }
@@ -96,7 +97,12 @@ private:
         : options_(std::move(options)), document_(std::move(document)), history_(document_) {}
     Status initialise();
     Status createGpuModel();
-    Status createComputePath();  // for settings_.computeGrid; the device must be idle
+    // The compute path is created at the first frame that draws it, at wantedComputeGrid().
+    void resetComputePath();
+    Status setComputeGrid(int grid);  // creates or re-plans the compute path (waits for the device)
+    Status createMeshRenderer();
+    // settings_.computeGrid, or with the adaptive grid the ladder's grid for the current zoom.
+    int wantedComputeGrid() const;
     Status recreateSwapchain();
     void initImGui();
     void shutdownImGui();
@@ -191,6 +197,7 @@ private:
     std::unique_ptr<ComputeEvaluator> evaluator_;
     std::unique_ptr<MeshRenderer> meshRenderer_;
     int meshGrid_ = 0;
+    std::vector<double> ladderSpacings_;  // of the compute grids the adaptive density chooses from
     bool meshStale_ = true;
     std::vector<char> staleSurfaces_;  // to re-evaluate on the compute path; empty: all
     std::unique_ptr<LineRenderer> lineRenderer_;

@@ -230,7 +230,14 @@ void Editor::drawViewPanel() {
     }
     if (ImGui::CollapsingHeader("Tessellation")) {
         ImGui::Checkbox("Compute path (evaluated grid)", &s.computePath);
-        if (s.computePath) ImGui::SliderInt("Grid", &s.computeGrid, 9, 129);
+        if (s.computePath) {
+            ImGui::Checkbox("Adaptive grid", &s.adaptiveComputeGrid);
+            if (s.adaptiveComputeGrid)
+                ImGui::SliderFloat("Sample pixels", &s.computeEdgePixels, 2.0f, 32.0f);
+            else
+                ImGui::SliderInt("Grid", &s.computeGrid, 9, 129);
+            ImGui::Text("grid %d x %d per surface", meshGrid_, meshGrid_);
+        }
         ImGui::Checkbox("Adaptive", &s.adaptiveTessellation);
         if (s.adaptiveTessellation)
             ImGui::SliderFloat("Edge pixels", &s.targetEdgePixels, 2.0f, 64.0f);

@@ -28,6 +28,8 @@ std::vector<std::pair<const char*, Field>> fields(ViewSettings& s) {
             {"show_axes", &s.showAxes},
             {"wireframe", &s.wireframe},
             {"compute_path", &s.computePath},
+            {"adaptive_compute_grid", &s.adaptiveComputeGrid},
+            {"compute_edge_pixels", &s.computeEdgePixels},
             {"compute_grid", &s.computeGrid},
             {"adaptive_tessellation", &s.adaptiveTessellation},
             {"fixed_level", &s.fixedLevel},

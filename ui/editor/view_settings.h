@@ -5,6 +5,7 @@
 // never stops the editor.
 
 #include "core/util/result.h"
+#include "engine/compute_grid.h"
 
 #include <glm/vec3.hpp>
 
@@ -19,7 +20,12 @@ struct ViewSettings {
     bool showSurfaces = true, showCurves = true, showControlNet = false, showControlPoints = true, showAxes = true;
     bool wireframe = false;
     bool computePath = true;  // the compute evaluator's grids (the faster path on lavapipe), else tessellation
-    int computeGrid = 25;     // compute path: about this squared vertices per surface
+    // Compute path: samples about computeEdgePixels apart on screen (the grid re-planned as the
+    // zoom changes: engine/compute_grid.h's adaptiveComputeGrid), else computeGrid squared
+    // vertices per surface.
+    bool adaptiveComputeGrid = true;
+    float computeEdgePixels = float(kDefaultComputeEdgePixels);
+    int computeGrid = 25;
     bool adaptiveTessellation = true;
     int fixedLevel = 8;
     float targetEdgePixels = 16.0f;

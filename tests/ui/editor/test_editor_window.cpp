@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <fstream>
+#include <regex>
 #include <set>
 
 using namespace mf;
@@ -169,4 +170,20 @@ TEST_CASE("expressions pose the face on the GPU in the editor, and a Live Link c
     CHECK(chin > 100 * 255);
     CHECK(forehead < chin / 20);
     CHECK(run.output.find("3660 frames") != std::string::npos);
+}
+
+TEST_CASE("the compute path's adaptive grid is re-planned finer when the camera zooms in", "[editor][xvfb]") {
+    const auto dir = editorScratch("zoom");
+    const EditorRun run = runEditorScript(dir / "face.zsm", "wait-frames 1\nzoom 3\nwait-frames 2\nquit\n");
+    INFO(run.output);
+    REQUIRE(run.exitCode == 0);
+    std::vector<int> grids;
+    const std::regex planned("compute grid ([0-9]+) \\(");
+    for (auto it = std::sregex_iterator(run.output.begin(), run.output.end(), planned); it != std::sregex_iterator(); ++it)
+        grids.push_back(std::stoi((*it)[1]));
+    REQUIRE(grids.size() == 2);
+    CHECK(grids[0] == 17);  // about 10 px between samples at the framed default view (1280 x 720)
+    // Three times closer: the samples must be about three times denser (engine/compute_grid.h's ladder).
+    CHECK(grids[1] >= 41);
+    CHECK(grids[1] <= 65);
 }
