@@ -20,7 +20,7 @@ namespace mf::cli {
 namespace {
 
 constexpr int kGrid = 512;        // compute and CPU grid per surface, as bench cpu-eval
-constexpr int kEditGrid = 64;     // the compute grid an editor would use per surface
+constexpr int kEditGrid = 64;     // the editor's adaptive grid zoomed in about 4x (17 at the framed view)
 constexpr int kEditorSamples = 1;  // the editor's window: one sample per pixel (engine/swapchain.cpp)
 constexpr int kRenderSamples = 4;  // mimicface render and play: MSAA 4x
 
