@@ -5,6 +5,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs objdetect)
 add_library(mimicface_detect STATIC
   colour.cpp
   skin.cpp
+  skin_model.cpp
   regions.cpp
   eyes.cpp
   face_check.cpp

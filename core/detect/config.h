@@ -166,6 +166,25 @@ struct EyeCheckConfig {
     int vetoWindows = 1;
     int vouchWindows = 4;
     double vouchSlack = 0.1;
+    // Support (sixth round; ranking.h): each accepted pair's accepted windows at its weaker eye,
+    // counted up to supportWindows (0 = not measured). Of overlapping faces the better-supported one
+    // wins before the better-scoring one, and a face inside a larger one is kept when it has the more
+    // support: the cascade's eye evidence, not the brightness ratios of the score, decides which of
+    // two pairs of one face holds the eyes.
+    int supportWindows = 4;
+};
+
+// The image-adaptive skin model (ours, sixth round; skin_model.h): a CbCr Gaussian fitted to the
+// cheeks of the faces the eye cascade vouches for (eyeSupport >= minSupport, EyeCheckConfig), and the
+// other faces of the photo must have at least minShare of their cheek samples within maxDistance
+// (Mahalanobis; 3.03 = the 99 % ellipse of a 2-D Gaussian) of it. Needs the scan and the eye check.
+struct AdaptiveSkinConfig {
+    bool enabled = true;
+    int minSupport = 4;       // windows at the weaker eye (<= EyeCheckConfig::supportWindows): both eyes vouched
+    double maxDistance = 3.03;
+    double minShare = 0.5;
+    double minSpread = 2.0;   // floor of the model's standard deviation (Cb, Cr levels)
+    int minSamples = 30;
 };
 
 struct DetectorConfig {
@@ -179,6 +198,7 @@ struct DetectorConfig {
     FaceBoxConfig box;
     ScanConfig scan;
     EyeCheckConfig eyeCheck;
+    AdaptiveSkinConfig adaptiveSkin;
     // Detected boxes overlapping more than this (IoU) with a better one are dropped (ours).
     double duplicateIoU = 0.3;
 };

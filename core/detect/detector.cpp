@@ -7,6 +7,7 @@
 #include "core/detect/ranking.h"
 #include "core/detect/regions.h"
 #include "core/detect/skin.h"
+#include "core/detect/skin_model.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -23,6 +24,19 @@ Status checkColourImage(const cv::Mat& image) {
         return Error{"the image is greyscale: the skin-colour method (chapter 4) needs a colour photo"};
     return {};
 }
+
+namespace {
+
+// One box per face (ranking.h), then, with the eye check's support measured, the faces whose cheeks
+// do not have the colour of the photo's vouched faces are dropped (skin_model.h).
+std::vector<Face> finalFaces(std::vector<Face> faces, const cv::Mat& bgr, const DetectorConfig& config) {
+    faces = rankFaces(std::move(faces), config);
+    if (config.scan.enabled && config.eyeCheck.enabled && config.adaptiveSkin.enabled)
+        faces = keepSkinConsistent(std::move(faces), bgr, config.adaptiveSkin);
+    return faces;
+}
+
+}  // namespace
 
 Result<std::vector<Face>> detectFaces(const cv::Mat& bgr, const DetectorConfig& config, DetectDebug* debug) {
     if (Status colour = checkColourImage(bgr); !colour) return colour.error();
@@ -67,7 +81,7 @@ Result<std::vector<Face>> detectFaces(const cv::Mat& bgr, const DetectorConfig& 
             faces.push_back(f);
         }
         if (debug) debug->eyes |= scanDebug.blocks;
-        if (!config.scan.alsoDocumentSearch) return rankFaces(std::move(faces), config);
+        if (!config.scan.alsoDocumentSearch) return finalFaces(std::move(faces), bgr, config);
     }
     const cv::Rect imageRect(0, 0, bgr.cols, bgr.rows);
     for (const Candidate& c : candidates) {
@@ -90,7 +104,7 @@ Result<std::vector<Face>> detectFaces(const cv::Mat& bgr, const DetectorConfig& 
         for (const EyePair& eyes : pairs)
             faces.push_back(faceFromEyes(eyes.left + offset, eyes.right + offset, config.box, eyes.similarity));
     }
-    return rankFaces(std::move(faces), config);
+    return finalFaces(std::move(faces), bgr, config);
 }
 
 cv::Mat drawFaces(const cv::Mat& bgr, const std::vector<Face>& faces) {

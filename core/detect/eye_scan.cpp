@@ -120,11 +120,40 @@ std::vector<Block> levelBlocks(LevelImages& images, const DetectorConfig& config
     return blocks;
 }
 
+// Counts of accepted eye-cascade windows at a pair's eyes, each evaluated once and only when
+// asked for, up to `enough` (EyeClassifier::windowsAt).
+class EyeWindows {
+public:
+    EyeWindows(const Face& face, const cv::Mat& grey, const EyeCheckConfig& check, EyeClassifier& classifier, int enough)
+        : face_(face), grey_(grey), check_(check), classifier_(classifier), enough_(enough) {
+        const cv::Point2f axis = face.rightEye - face.leftEye;
+        distance_ = cv::norm(axis);
+        along_ = axis * static_cast<float>(1.0 / distance_);
+    }
+    int left() { return count(left_, face_.leftEye); }
+    int right() { return count(right_, face_.rightEye); }
+
+private:
+    int count(int& cached, cv::Point2f eye) {
+        if (cached < 0) cached = classifier_.windowsAt(grey_, eye, along_, distance_, check_, enough_);
+        return cached;
+    }
+    const Face& face_;
+    const cv::Mat& grey_;
+    const EyeCheckConfig& check_;
+    EyeClassifier& classifier_;
+    int enough_;
+    double distance_;
+    cv::Point2f along_;
+    int left_ = -1, right_ = -1;
+};
+
 // The face check, and with a classifier the learned eye check (EyeCheckConfig): a veto on the pairs
 // the face check accepts (one eye confirmed suffices), and a second route for pairs that miss its
 // contrasts narrowly (both eyes confirmed). `face` is in grey's pixels. The second eye is only
-// classified when the first does not decide.
-bool acceptPair(const FaceEvidence& e, const Face& face, const cv::Mat& grey, const DetectorConfig& config,
+// classified when the first does not decide, or for the support of an accepted pair
+// (EyeCheckConfig::supportWindows: windows at the weaker eye), which is stored in `face`.
+bool acceptPair(const FaceEvidence& e, Face& face, const cv::Mat& grey, const DetectorConfig& config,
                 EyeClassifier* classifier) {
     const ScanConfig& scan = config.scan;
     const EyeCheckConfig& check = config.eyeCheck;
@@ -133,13 +162,15 @@ bool acceptPair(const FaceEvidence& e, const Face& face, const cv::Mat& grey, co
     if (!classifier) return contrasts;
     if (!contrasts && (check.vouchWindows <= 0 || !hasFaceContrasts(e, scan, check.vouchSlack))) return false;
     const int needed = contrasts ? check.vetoWindows : check.vouchWindows;
-    if (needed <= 0) return true;
-    const cv::Point2f axis = face.rightEye - face.leftEye;
-    const double distance = cv::norm(axis);
-    const cv::Point2f along = axis * static_cast<float>(1.0 / distance);
-    const bool left = classifier->windowsAt(grey, face.leftEye, along, distance, check, needed) >= needed;
-    if (left == contrasts) return left;  // veto: one eye suffices; vouch: a failed eye decides
-    return classifier->windowsAt(grey, face.rightEye, along, distance, check, needed) >= needed;
+    EyeWindows windows(face, grey, check, *classifier, std::max(needed, check.supportWindows));
+    if (needed > 0) {
+        const bool left = windows.left() >= needed;
+        const bool decided = left == contrasts;  // veto: a confirmed eye suffices; vouch: a failed eye decides
+        if (!(decided ? left : windows.right() >= needed)) return false;
+    }
+    if (check.supportWindows > 0)
+        face.eyeSupport = std::min({windows.left(), windows.left() > 0 ? windows.right() : 0, check.supportWindows});
+    return true;
 }
 
 }  // namespace
@@ -182,7 +213,7 @@ std::vector<Face> scanFaces(const cv::Mat& grey, const cv::Mat& skin, const Dete
                 if (std::abs(d.y) > maxTilt * d.x) continue;
                 const FaceEvidence evidence = measureFace(g, s, a.centre, b.centre, scan, eyes, config.box);
                 const float back = static_cast<float>(1.0 / scale);
-                const Face face = faceFromEyes(a.centre * back, b.centre * back, config.box, faceScore(evidence));
+                Face face = faceFromEyes(a.centre * back, b.centre * back, config.box, faceScore(evidence));
                 if (debug) debug->tested.push_back(face), debug->evidence.push_back(evidence);
                 if (acceptPair(evidence, face, grey, config, eyeClassifier)) faces.push_back(face);
             }

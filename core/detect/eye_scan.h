@@ -23,8 +23,8 @@ struct ScanDebug {
 };
 
 // Faces in the grey image (CV_8U) with its skin mask (same size), before duplicate removal;
-// score = faceScore. With an eyeClassifier, a pair the face check accepts must also pass the
-// learned eye check (config.eyeCheck) at both eyes.
+// score = faceScore. With an eyeClassifier, a pair must also pass the learned eye check
+// (config.eyeCheck: veto or vouch), and each face carries its eyeSupport for the ranking.
 std::vector<Face> scanFaces(const cv::Mat& grey, const cv::Mat& skin, const DetectorConfig& config,
                             ScanDebug* debug = nullptr, EyeClassifier* eyeClassifier = nullptr);
 

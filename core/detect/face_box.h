@@ -15,6 +15,9 @@ struct Face {
     cv::Point2f leftEye, rightEye;  // P1, P2 in image pixels
     double tiltDegrees = 0.0;       // theta of eq. 4.12, clockwise on screen (image y points down)
     double score = 0.0;             // the eyes' similarity, eq. 4.9
+    // Windows the eye cascade accepts at the weaker eye, up to EyeCheckConfig::supportWindows;
+    // -1: not measured (the document's search, or the eye check off).
+    int eyeSupport = -1;
 
     cv::Rect2d boundingBox() const;  // the axis-aligned box around the corners (for evaluation)
     void scaleBy(double factor);     // corners and eyes times factor (working -> input resolution)

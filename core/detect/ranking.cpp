@@ -22,6 +22,9 @@ bool isUnderFace(const Face& lower, const Face& upper, const ScanConfig& scan, c
 
 bool isPartOf(const Face& inner, const Face& outer, const ScanConfig& scan) {
     const cv::Rect2d a = inner.boundingBox();
+    // The eye cascade vouches better for the inner pair: the outer one is a wider pair of the same face
+    // (an eye and an ear or a hair edge), not the face the inner pair is a part of.
+    if (inner.eyeSupport > std::max(0, outer.eyeSupport)) return false;
     return cv::norm(outer.rightEye - outer.leftEye) >= scan.partScale * cv::norm(inner.rightEye - inner.leftEye) &&
            (a & outer.boundingBox()).area() > scan.maxContainment * a.area();
 }
@@ -52,7 +55,11 @@ std::vector<Face> rankFaces(std::vector<Face> faces, const DetectorConfig& confi
         faces = std::move(wholes);
     }
     const double maxContainment = scan.enabled ? scan.maxContainment : 1.0;
-    std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) { return a.score > b.score; });
+    // Eye support first (unmeasured counts as none), then the score: see EyeCheckConfig::supportWindows.
+    std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) {
+        const int sa = std::max(0, a.eyeSupport), sb = std::max(0, b.eyeSupport);
+        return sa != sb ? sa > sb : a.score > b.score;
+    });
     std::vector<Face> kept;
     auto clashes = [&](const Face& k, const Face& f) {
         const cv::Rect2d a = k.boundingBox(), b = f.boundingBox();

@@ -17,11 +17,12 @@ namespace mf::detect {
 bool isUnderFace(const Face& lower, const Face& upper, const ScanConfig& scan, const FaceBoxConfig& box);
 
 // Whether `inner` is a part of `outer` (ScanConfig::partScale): more than maxContainment of inner's box
-// lies in outer's, and outer's eye distance is at least partScale times inner's.
+// lies in outer's, outer's eye distance is at least partScale times inner's, and inner has no more
+// eye support (Face::eyeSupport) than outer.
 bool isPartOf(const Face& inner, const Face& outer, const ScanConfig& scan);
 
 // Drops faces under another face and parts of another face (scan on only), then keeps the
-// better-scoring of faces whose boxes overlap by more than duplicateIoU or share more than
+// better-supported (Face::eyeSupport), then better-scoring, of faces whose boxes overlap by more than duplicateIoU or share more than
 // ScanConfig::maxContainment of the smaller box (with the scan off, the document's search alone,
 // only the IoU rule applies, as before).
 std::vector<Face> rankFaces(std::vector<Face> faces, const DetectorConfig& config);

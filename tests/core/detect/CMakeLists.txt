@@ -6,6 +6,7 @@ add_executable(detect_tests
   synthetic_face.cpp
   test_colour.cpp
   test_skin.cpp
+  test_skin_model.cpp
   test_regions.cpp
   test_eyes.cpp
   test_face_check.cpp

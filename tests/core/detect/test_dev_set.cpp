@@ -40,12 +40,12 @@ TEST_CASE("faces-dev: detection figures against the Haar baseline", "[detect][de
                  << viola.faces << " FP " << viola.falsePositives);
     CHECK(mine.images == 12);
     CHECK(mine.faces == 28);
-    // Measured at the default pyramid: 21/28 hits, 4 false positives (README, fifth round; 22/2 in
-    // the fourth round, but the mean over pyramid phases, which the README judges by, went from
-    // 17.75/4.0 to 18.5/3.25). Neither issue 6 target (>= 25 hits, <= Haar's 3 false positives) is
-    // met at this pyramid.
+    // Measured at the default pyramid: 21/28 hits, 3 false positives (README, sixth round: the eye
+    // support in the ranking and the image-adaptive skin model; fifth round 21/4; the mean over 16
+    // pyramid phases, which the README judges by, went from 18.62/4.38 to 19.5/2.75). The false
+    // positive target (<= Haar's 3) is met at this pyramid, the detection-rate target (>= 25) is not.
     CHECK(mine.hits >= 20);
-    CHECK(mine.falsePositives <= 4);
+    CHECK(mine.falsePositives <= 3);
     // The scoring reproduces faces-dev/BASELINE.md for the Haar cascade (24/28, 3 false positives).
     CHECK(viola.hits == 24);
     CHECK(viola.falsePositives == 3);

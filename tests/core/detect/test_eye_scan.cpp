@@ -88,3 +88,23 @@ TEST_CASE("scanFaces finds nothing without skin", "[detect][scan]") {
     cv::cvtColor(face.image, grey, cv::COLOR_BGR2GRAY);
     CHECK(scanFaces(grey, cv::Mat::zeros(grey.size(), CV_8U), DetectorConfig{}).empty());
 }
+
+TEST_CASE("scanFaces measures the eye support of accepted pairs when it has the eye classifier", "[detect][scan]") {
+    const test::SyntheticFace face = test::makeSyntheticFace();
+    cv::Mat grey, skin(face.image.size(), CV_8U, cv::Scalar(0));
+    cv::ellipse(skin, {150, 160}, {60, 80}, 0, 0, 360, 255, cv::FILLED);
+    cv::cvtColor(face.image, grey, cv::COLOR_BGR2GRAY);
+    DetectorConfig config;
+    const std::vector<Face> unchecked = scanFaces(grey, skin, config);
+    REQUIRE_FALSE(unchecked.empty());
+    for (const Face& f : unchecked) CHECK(f.eyeSupport == -1);  // no classifier: not measured
+    const auto classifier = threadEyeClassifier(config.eyeCheck);
+    REQUIRE(classifier.ok());
+    config.eyeCheck.vetoWindows = 0;  // drawn blobs are no eyes to the cascade: keep the pairs to measure them
+    const std::vector<Face> checked = scanFaces(grey, skin, config, nullptr, *classifier);
+    REQUIRE(checked.size() == unchecked.size());
+    for (const Face& f : checked) {
+        CHECK(f.eyeSupport >= 0);
+        CHECK(f.eyeSupport <= config.eyeCheck.supportWindows);
+    }
+}

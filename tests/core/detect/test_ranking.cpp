@@ -65,3 +65,35 @@ TEST_CASE("rankFaces drops a pair inside a larger face even when it scores highe
     REQUIRE(byScore.size() == 1);
     CHECK(byScore[0].score == 1.5);
 }
+
+TEST_CASE("rankFaces: of overlapping boxes the better eye support wins before the better score", "[detect][ranking]") {
+    const DetectorConfig config;
+    Face eyes = face(100, 100, 24, 0.5), brows = face(102, 93, 24, 0.9);
+    eyes.eyeSupport = 3;
+    brows.eyeSupport = 1;
+    const std::vector<Face> kept = rankFaces({brows, eyes}, config);
+    REQUIRE(kept.size() == 1);
+    CHECK(kept[0].score == 0.5);
+    // Unmeasured support (-1, the document's search) counts as none: the score decides.
+    eyes.eyeSupport = -1;
+    brows.eyeSupport = 0;
+    const std::vector<Face> byScore = rankFaces({eyes, brows}, config);
+    REQUIRE(byScore.size() == 1);
+    CHECK(byScore[0].score == 0.9);
+}
+
+TEST_CASE("rankFaces keeps a pair inside a wider one when the eye cascade supports it better", "[detect][ranking]") {
+    const DetectorConfig config;
+    Face wide = face(90, 100, 34, 1.2);  // an eye and an ear of the same face
+    Face eyes = face(100, 101, 22, 0.8);
+    CHECK(isPartOf(eyes, wide, config.scan));  // no support measured: the parts rule as before
+    eyes.eyeSupport = 2;
+    wide.eyeSupport = 0;
+    CHECK_FALSE(isPartOf(eyes, wide, config.scan));
+    wide.eyeSupport = 2;
+    CHECK(isPartOf(eyes, wide, config.scan));  // equal support: a face contains no smaller face
+    wide.eyeSupport = 0;
+    const std::vector<Face> kept = rankFaces({wide, eyes}, config);
+    REQUIRE(kept.size() == 1);
+    CHECK(kept[0].leftEye == cv::Point2f(100, 101));
+}
