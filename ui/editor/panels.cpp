@@ -236,7 +236,7 @@ void Editor::drawViewPanel() {
                 ImGui::SliderFloat("Sample pixels", &s.computeEdgePixels, 2.0f, 32.0f);
             else
                 ImGui::SliderInt("Grid", &s.computeGrid, 9, 129);
-            ImGui::Text("grid %d x %d per surface", meshGrid_, meshGrid_);
+            ImGui::Text("grid %d: about %d x %d vertices per surface", meshGrid_, meshGrid_, meshGrid_);
         }
         ImGui::Checkbox("Adaptive", &s.adaptiveTessellation);
         if (s.adaptiveTessellation)
