@@ -115,6 +115,10 @@ int benchPlayback(CommandArgs args) {
     const Timing frame = play(**player), msaaFrame = play(**msaaPlayer);
     if (!status) return fail(status.message());
     const Timing neutral = measure([&] { (void)(*still)->render(false); }, 2.0);
+    // The blend's worst case: every unit at a non-zero weight in every frame (a capture moves a few at a time).
+    const std::vector<double> allHalf(set->units.size(), 0.5);
+    if (Status s = (*player)->setWeights(allHalf); !s) return fail(s.message());
+    const Timing allUnits = measure([&] { (void)(*player)->render(false); }, 2.0);
 
     const double timelineMs = evaluateUpload.medianSeconds * 1e3 / kBatch;
     const double evaluateMs = evaluate.medianSeconds * 1e3 / kBatch;
@@ -132,6 +136,7 @@ int benchPlayback(CommandArgs args) {
         out.key("playback_fps").value(1.0 / frame.medianSeconds).key("frame_ms").value(frameMs);
         out.key("frame_best_ms").value(frame.bestSeconds * 1e3).key("neutral_frame_ms").value(neutralMs);
         out.key("msaa4_playback_fps").value(1.0 / msaaFrame.medianSeconds);
+        out.key("all_units_frame_ms").value(allUnits.medianSeconds * 1e3);
         out.key("timeline_ms_per_frame").value(timelineMs).key("timeline_evaluate_ms").value(evaluateMs);
         out.key("weight_upload_ms").value(timelineMs - evaluateMs);
         writeMachine(out);
@@ -147,6 +152,8 @@ int benchPlayback(CommandArgs args) {
     std::printf("  with MSAA 4x        %7.1f fps (%.2f ms per frame)\n", 1.0 / msaaFrame.medianSeconds,
                 msaaFrame.medianSeconds * 1e3);
     std::printf("  neutral, no morphs  %7.1f fps (%.2f ms per frame)\n", 1.0 / neutral.medianSeconds, neutralMs);
+    std::printf("  every unit at 0.5   %7.1f fps (%.2f ms per frame)\n", 1.0 / allUnits.medianSeconds,
+                allUnits.medianSeconds * 1e3);
     std::printf("  timeline + upload   %7.4f ms per frame (evaluate %.4f ms, upload %.4f ms)\n", timelineMs, evaluateMs,
                 timelineMs - evaluateMs);
     return 0;
