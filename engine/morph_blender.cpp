@@ -17,6 +17,18 @@ struct PushConstants {  // as morph_blend.comp's
     int targets;
 };
 
+// Bit k % 32 of word k / 32 of a workgroup's block of kGroupSize control points: target k moves
+// some point of the block. Expression units are local (about 40 % of their deltas are non-zero),
+// so the blend skips most (block, target) pairs; skipped deltas are exactly zero.
+std::vector<uint32_t> blockTargetMasks(std::span<const glm::vec4> packed, size_t count, size_t targets) {
+    const size_t words = (targets + 31) / 32, blocks = (count + kGroupSize - 1) / kGroupSize;
+    std::vector<uint32_t> masks(blocks * words, 0u);
+    for (size_t k = 0; k < targets; ++k)
+        for (size_t i = 0; i < count; ++i)
+            if (packed[k * count + i] != glm::vec4(0.0f)) masks[i / kGroupSize * words + k / 32] |= 1u << (k % 32);
+    return masks;
+}
+
 }  // namespace
 
 Result<std::unique_ptr<MorphBlender>> MorphBlender::create(Context& context, GpuModel& model,
@@ -41,14 +53,18 @@ Result<std::unique_ptr<MorphBlender>> MorphBlender::create(Context& context, Gpu
     b->deltas_ =
         Buffer(context, packed.size() * sizeof(glm::vec4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::GpuOnly);
     b->deltas_.upload(0, std::as_bytes(std::span(packed)));
+    const std::vector<uint32_t> masks = blockTargetMasks(packed, count, deltas.size());
+    b->masks_ = Buffer(context, masks.size() * sizeof(uint32_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::GpuOnly);
+    b->masks_.upload(0, std::as_bytes(std::span(masks)));
     b->weights_ = Buffer(context, deltas.size() * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Upload);
     const std::vector<double> zeros(deltas.size(), 0.0);
     if (Status s = b->setWeights(zeros); !s) return s.error();
 
-    b->setLayout_ = createStorageSetLayout(device, 4, VK_SHADER_STAGE_COMPUTE_BIT);
-    const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4};
+    b->setLayout_ = createStorageSetLayout(device, 5, VK_SHADER_STAGE_COMPUTE_BIT);
+    const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 5};
     b->set_ = allocateDescriptorSet(device, b->setLayout_.get(), std::span(&poolSize, 1));
-    const Buffer* buffers[4] = {&model.baseControlPoints(), &b->deltas_, &b->weights_, &model.controlPoints()};
+    const Buffer* buffers[5] = {&model.baseControlPoints(), &b->deltas_, &b->weights_, &model.controlPoints(),
+                                &b->masks_};
     writeStorageSet(device, b->set_.set, buffers);
 
     const VkDescriptorSetLayout layout = b->setLayout_.get();

@@ -30,6 +30,7 @@ private:
     GpuModel& model_;
     int targets_ = 0;
     Buffer deltas_, weights_;
+    Buffer masks_;  // which targets move each workgroup's block of points
     vk::UniqueDescriptorSetLayout setLayout_;
     OwnedDescriptorSet set_;
     vk::UniquePipelineLayout pipelineLayout_;

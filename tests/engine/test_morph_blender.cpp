@@ -57,6 +57,37 @@ TEST_CASE("GPU morph blending equals the CPU blend, frame after frame", "[engine
     test::requireNoValidationErrors(*context);
 }
 
+TEST_CASE("local morph targets blend exactly where they move points, past 32 targets", "[engine][morph-blender]") {
+    // The blender skips a target on the workgroups' blocks of 64 points where all its deltas are
+    // zero: targets that move a few points in some blocks, with the 34th target in the second
+    // word of the block masks.
+    auto context = test::gpuTestContext();
+    const auto surfaces = test::sheetModel();
+    auto model = GpuModel::create(*context, surfaces);
+    const size_t count = static_cast<size_t>((*model)->controlPointCount());
+    REQUIRE(count > 130);
+    std::vector<DeltaNet> deltas(34, DeltaNet(count, glm::dvec4(0.0)));
+    for (size_t i : {size_t(5), size_t(63), size_t(64), count - 1}) deltas[33][i] = glm::dvec4(0.1, -0.2, 0.3, 0.05);
+    deltas[0][70] = glm::dvec4(0.0, 0.0, 0.4, 0.0);
+    deltas[31][128] = glm::dvec4(-0.3, 0.0, 0.0, 0.0);
+    auto blender = MorphBlender::create(*context, **model, deltas);
+    REQUIRE(blender.ok());
+    auto compute = ComputeEvaluator::create(*context, **model, 17);
+    std::vector<double> weights(34, 0.5);
+    weights[31] = 1.0;
+    REQUIRE((*blender)->setWeights(weights).ok());
+    context->runOnce([&](VkCommandBuffer cmd) {
+        (*blender)->record(cmd);
+        (*compute)->record(cmd);
+    });
+    const auto expected = blendOnCpu(surfaces, deltas, weights);
+    const test::Parity parity =
+        test::compareWithReference(expected, test::gridSamples((*compute)->grid()), (*compute)->readVertices());
+    CHECK(parity.maxPositionError <= 2e-6);
+    CHECK(parity.maxNormalDegrees <= 0.01);
+    test::requireNoValidationErrors(*context);
+}
+
 TEST_CASE("bad morph data is refused", "[engine][morph-blender]") {
     auto context = test::gpuTestContext();
     auto model = GpuModel::create(*context, test::sheetModel());
