@@ -92,7 +92,11 @@ struct ScanConfig {
     // the document's radii (valley 5, blocks 3, for EyeConfig::canonicalWidth = 100) scale with it.
     int canonicalFaceWidth = 40;
     double minFaceWidth = 30.0;  // px at the working resolution (Haar's minSize is 20)
-    double scaleStep = 1.4;      // between levels; rule 4's [1/4, 1/2] band spans a factor 2
+    // Between levels; rule 4's [1/4, 1/2] band spans a factor 2. Four levels per octave (seventh
+    // round; 1.4 before): each face is examined at about four levels instead of two, so whether its
+    // pair passes depends less on a pixel of resampling (16-phase mean 19.5 -> 21.44 hits, 2.75 ->
+    // 2.5 false positives), affordable since the scan is faster (README).
+    double scaleStep = 1.19;
     // Binarisation of the valley image: at least this fraction darker than the closing (a ratio, so
     // dim and bright faces are treated alike) and at least minValley grey levels (ours).
     double relativeValley = 0.18;

@@ -73,8 +73,8 @@ Result<std::vector<Face>> detectFaces(const cv::Mat& bgr, const DetectorConfig& 
             if (!loaded) return loaded.error();
             eyeClassifier = *loaded;
         }
-        cv::Mat workGrey;
-        cv::cvtColor(work, workGrey, cv::COLOR_BGR2GRAY);
+        cv::Mat workGrey = grey;  // the same conversion when the photo is worked on at full size
+        if (scale < 1.0) cv::cvtColor(work, workGrey, cv::COLOR_BGR2GRAY);
         ScanDebug scanDebug;
         for (Face& f : scanFaces(workGrey, skin, config, debug ? &scanDebug : nullptr, eyeClassifier)) {
             f.scaleBy(1.0 / scale);

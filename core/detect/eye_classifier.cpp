@@ -72,7 +72,28 @@ Result<EyeClassifier> EyeClassifier::load(const std::string& path) {
     return c;
 }
 
-bool EyeClassifier::acceptsWindow(const cv::Mat& sums, const cv::Mat& squares, cv::Point at) const {
+void EyeClassifier::prepareOffsets(size_t stride) {
+    if (stride == offsetStride_ && offsets_.size() == stumps_.size()) return;
+    const int row = static_cast<int>(stride);
+    offsets_.resize(stumps_.size());
+    for (size_t i = 0; i < stumps_.size(); ++i) {
+        const Feature& f = features_[stumps_[i].feature];
+        offsets_[i].rects = 0;
+        for (int r = 0; r < 3; ++r) {
+            offsets_[i].weights[r] = f.weights[r];
+            if (offsets_[i].rects == r && f.weights[r] != 0.f) ++offsets_[i].rects;
+            const cv::Rect& b = f.rects[r];
+            const int top = b.y * row, bottom = (b.y + b.height) * row;
+            offsets_[i].o[r][0] = bottom + b.x + b.width;
+            offsets_[i].o[r][1] = top + b.x + b.width;
+            offsets_[i].o[r][2] = bottom + b.x;
+            offsets_[i].o[r][3] = top + b.x;
+        }
+    }
+    offsetStride_ = stride;
+}
+
+bool EyeClassifier::acceptsWindow(const cv::Mat& sums, const cv::Mat& squares, cv::Point at) {
     // OpenCV's HaarEvaluator: features are normalised by the grey-level spread of the window's inner
     // rectangle, and a window too flat to hold an eye is rejected outright.
     const cv::Rect inner(1, 1, window_.width - 2, window_.height - 2);
@@ -81,14 +102,19 @@ bool EyeClassifier::acceptsWindow(const cv::Mat& sums, const cv::Mat& squares, c
     const double spread = area * sq - sum * sum;
     if (spread <= 0.0 || area >= 0.1 * std::sqrt(spread)) return false;
     const float norm = static_cast<float>(1.0 / std::sqrt(spread));
+    // Sums in int are exact (a crop's integral stays far below 2^31), as the double sums they replace.
+    prepareOffsets(sums.step1());
+    const int* origin = sums.ptr<int>(at.y) + at.x;
     for (const Stage& stage : stages_) {
         double total = 0.0;  // OpenCV's predictOrderedStump sums in double
         for (int i = stage.first; i < stage.first + stage.count; ++i) {
             const Stump& s = stumps_[i];
-            const Feature& f = features_[s.feature];
+            const StumpOffsets& o = offsets_[i];
             float value = 0.f;
-            for (int r = 0; r < 3 && f.weights[r] != 0.f; ++r)
-                value += f.weights[r] * static_cast<float>(rectSum<int>(sums, at, f.rects[r]));
+            for (int r = 0; r < o.rects; ++r) {
+                const int* k = o.o[r];
+                value += o.weights[r] * static_cast<float>(origin[k[0]] - origin[k[1]] - origin[k[2]] + origin[k[3]]);
+            }
             total += value * norm < s.threshold ? s.below : s.above;
         }
         if (total < stage.threshold) return false;

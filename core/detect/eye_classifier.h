@@ -27,8 +27,9 @@ public:
     cv::Size windowSize() const { return window_; }
 
     // Whether the cascade accepts the window of its base size with this top-left corner, given the
-    // integral images of the grey image (cv::integral: sums CV_32S, squares CV_64F).
-    bool acceptsWindow(const cv::Mat& sums, const cv::Mat& squares, cv::Point topLeft) const;
+    // integral images of the grey image (cv::integral: sums CV_32S, squares CV_64F). Not const: the
+    // features' offsets into the integral image are prepared once per row stride (prepareOffsets).
+    bool acceptsWindow(const cv::Mat& sums, const cv::Mat& squares, cv::Point topLeft);
 
     // The number of accepted windows of config's sizes (windowMin..windowMax eye distances, steps of
     // scaleFactor) centred within centreTolerance eye distances of `eye`, on a grid of a tenth of the
@@ -51,10 +52,22 @@ private:
         int first, count;
         float threshold;
     };
+    // A stump's feature as offsets of its rectangles' corners into a CV_32S integral image of one
+    // row stride (the sum of rectangle r is at[o[r][0]] - at[o[r][1]] - at[o[r][2]] + at[o[r][3]]),
+    // with its weights, next to each other for the cache.
+    struct StumpOffsets {
+        int o[3][4];
+        float weights[3];
+        int rects;
+    };
+    void prepareOffsets(size_t stride);
+
     cv::Size window_;
     std::vector<Feature> features_;
     std::vector<Stump> stumps_;
     std::vector<Stage> stages_;
+    std::vector<StumpOffsets> offsets_;  // per stump, for integral rows of offsetStride_ ints
+    size_t offsetStride_ = 0;
     cv::Mat crop_, sums_, squares_;  // reused between calls (DESIGN.md convention 3)
 };
 

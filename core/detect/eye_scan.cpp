@@ -1,5 +1,6 @@
 #include "core/detect/eye_scan.h"
 
+#include "core/detect/area_resize.h"
 #include "core/detect/eyes.h"
 #include "core/detect/face_check.h"
 
@@ -44,6 +45,44 @@ private:
     cv::Mat storage[10];
 };
 
+// The moments (in box coordinates) of the 8-connected component of `blocks` through `seed`, which
+// lies inside `box`: a flood fill, the pixels that drawing a hole-free outer contour filled and
+// ANDing it with the blocks gives (a hole-free component's outline encloses only its own pixels).
+// Raw moments are exact integers, so cv::Moments' central moments equal cv::moments' own.
+cv::Moments componentMoments(const cv::Mat& blocks, cv::Rect box, cv::Point seed, cv::Mat& visited,
+                             std::vector<cv::Point>& stack) {
+    visited.create(box.size(), CV_8U);
+    visited.setTo(0);
+    double m00 = 0, m10 = 0, m01 = 0, m20 = 0, m11 = 0, m02 = 0;
+    stack.assign(1, seed - box.tl());
+    visited.at<uchar>(stack.back()) = 1;
+    while (!stack.empty()) {
+        const cv::Point p = stack.back();
+        stack.pop_back();
+        m00 += 1, m10 += p.x, m01 += p.y, m20 += p.x * p.x, m11 += p.x * p.y, m02 += p.y * p.y;
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const cv::Point q(p.x + dx, p.y + dy);
+                if (q.x < 0 || q.y < 0 || q.x >= box.width || q.y >= box.height || visited.at<uchar>(q)) continue;
+                if (!blocks.at<uchar>(q + box.tl())) continue;
+                visited.at<uchar>(q) = 1;
+                stack.push_back(q);
+            }
+    }
+    return cv::Moments(m00, m10, m01, m20, m11, m02, 0, 0, 0, 0);
+}
+
+// The moments (in box coordinates) of a contour drawn filled, ANDed with `blocks` (so its holes stay
+// out, and a block lying in a hole counts for the outer one).
+cv::Moments filledMoments(const cv::Mat& blocks, const std::vector<cv::Point>& contour, cv::Rect box, cv::Mat& mask) {
+    mask.create(box.size(), CV_8U);
+    mask.setTo(0);
+    cv::drawContours(mask, std::vector<cv::Mat>{cv::Mat(contour)}, 0, 255, cv::FILLED, cv::LINE_8, cv::noArray(), 0,
+                     -box.tl());
+    cv::bitwise_and(mask, blocks(box), mask);
+    return cv::moments(mask, true);
+}
+
 // The blocks of one binarised valley image (images.binary): closing, rule 2's area and rule 3's
 // eccentricity; a block already found by the other binarisation (same place, similar size) is not
 // added again.
@@ -55,22 +94,27 @@ void addBlocks(LevelImages& images, const DetectorConfig& config, std::vector<Bl
     if (debug) *debug |= images.blocks;
     // A block's pixels are its outer contour drawn filled, AND the blocks image (so holes stay
     // out): the components of connected-component labelling, which took a quarter of the scan's
-    // time, except that a block lying in another's hole (rare) also counts for the outer one.
+    // time, except that a block lying in another's hole (rare) also counts for the outer one. A
+    // block without holes (nearly all) is flood-filled instead of drawn: the same pixels, without
+    // the set-up of drawContours + bitwise_and + moments per block (seventh round).
     std::vector<std::vector<cv::Point>> contours;
     std::vector<cv::Vec4i> hierarchy;
-    cv::findContours(images.blocks, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
+    // Traced within the box of the blocks' pixels only (the same contours, in the same order).
+    const cv::Rect occupied = cv::boundingRect(images.blocks);
+    if (occupied.empty()) return;
+    cv::findContours(images.blocks(occupied), contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE,
+                     occupied.tl());
     const double faceArea = width * width;
     const size_t known = blocks.size();
-    cv::Mat mask;
+    thread_local cv::Mat mask;
+    thread_local std::vector<cv::Point> stack;
     for (size_t i = 0; i < contours.size(); ++i) {
         if (hierarchy[i][3] >= 0) continue;  // the border of a hole
         const cv::Rect b = cv::boundingRect(contours[i]);
         if (b.area() < scan.minBlockArea * faceArea) continue;  // rule 2 (a block is no more pixels than its box)
-        mask.create(b.size(), CV_8U);
-        mask.setTo(0);
-        cv::drawContours(mask, contours, static_cast<int>(i), 255, cv::FILLED, cv::LINE_8, cv::noArray(), 0, -b.tl());
-        cv::bitwise_and(mask, images.blocks(b), mask);
-        const cv::Moments m = cv::moments(mask, true);
+        const bool holes = hierarchy[i][2] >= 0;
+        const cv::Moments m = holes ? filledMoments(images.blocks, contours[i], b, mask)
+                                    : componentMoments(images.blocks, b, contours[i][0], mask, stack);
         const double size = m.m00;
         if (size < scan.minBlockArea * faceArea || size > scan.maxBlockArea * faceArea) continue;  // rule 2
         if (eccentricity(m) > config.eyes.maxEccentricity) continue;  // rule 3
@@ -118,6 +162,15 @@ std::vector<Block> levelBlocks(LevelImages& images, const DetectorConfig& config
     }
     std::sort(blocks.begin(), blocks.end(), [](const Block& a, const Block& b) { return a.centre.x < b.centre.x; });
     return blocks;
+}
+
+// The level's grey image (level sized for it): cv::resize's INTER_AREA below the working size
+// (INTER_LINEAR above), with resizeArea's faster pass where it gives the same bytes.
+void resampleLevel(const cv::Mat& grey, double scale, cv::Mat& level) {
+    thread_local AreaResizeBuffers buffers;
+    const double cell = 1.0 / scale;
+    if (scale < 1.0 && std::abs(cell - std::round(cell)) > 1e-9) resizeArea(grey, level, scale, buffers);
+    else cv::resize(grey, level, {}, scale, scale, scale < 1.0 ? cv::INTER_AREA : cv::INTER_LINEAR);
 }
 
 // Counts of accepted eye-cascade windows at a pair's eyes, each evaluated once and only when
@@ -193,7 +246,7 @@ std::vector<Face> scanFaces(const cv::Mat& grey, const cv::Mat& skin, const Dete
         images.resize({cvRound(grey.cols * scale), cvRound(grey.rows * scale)});
         const cv::Mat& g = images.grey;
         const cv::Mat& s = images.skin;
-        cv::resize(grey, images.grey, {}, scale, scale, scale < 1.0 ? cv::INTER_AREA : cv::INTER_LINEAR);
+        resampleLevel(grey, scale, images.grey);
         cv::resize(skin, images.skin, images.skin.size(), 0, 0, cv::INTER_NEAREST);
         cv::Mat levelDebug;
         const std::vector<Block> blocks = levelBlocks(images, config, debug ? &levelDebug : nullptr);
@@ -211,7 +264,8 @@ std::vector<Face> scanFaces(const cv::Mat& grey, const cv::Mat& skin, const Dete
                 const double distance = std::hypot(d.x, d.y);
                 if (distance < minDistance || distance > maxDistance) continue;  // rule 4
                 if (std::abs(d.y) > maxTilt * d.x) continue;
-                const FaceEvidence evidence = measureFace(g, s, a.centre, b.centre, scan, eyes, config.box);
+                // Without debug output, a pair off skin is not measured further (acceptPair rejects it).
+                const FaceEvidence evidence = measureFace(g, s, a.centre, b.centre, scan, eyes, config.box, !debug);
                 const float back = static_cast<float>(1.0 / scale);
                 Face face = faceFromEyes(a.centre * back, b.centre * back, config.box, faceScore(evidence));
                 if (debug) debug->tested.push_back(face), debug->evidence.push_back(evidence);

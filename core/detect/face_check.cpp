@@ -67,7 +67,7 @@ double ratio(double a, double b) {
 }  // namespace
 
 FaceEvidence measureFace(const cv::Mat& grey, const cv::Mat& skin, cv::Point2f leftEye, cv::Point2f rightEye,
-                         const ScanConfig& scan, const EyeConfig& eyes, const FaceBoxConfig& box) {
+                         const ScanConfig& scan, const EyeConfig& eyes, const FaceBoxConfig& box, bool skinFirst) {
     FaceEvidence e;
     const cv::Size size = normalisedFaceSize(scan, box);
     const cv::Matx23d toImage = normalisedFaceToImage(leftEye, rightEye, scan, box);
@@ -86,13 +86,15 @@ FaceEvidence measureFace(const cv::Mat& grey, const cv::Mat& skin, cv::Point2f l
     if (!e.inside) return e;
 
     cv::Mat face, faceSkin;
-    cv::warpAffine(grey, face, cv::Mat(toImage), size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);
     cv::warpAffine(skin, faceSkin, cv::Mat(toImage), size, cv::INTER_NEAREST | cv::WARP_INVERSE_MAP,
                    cv::BORDER_CONSTANT, 0);
-
     // Nose, cheeks and upper lip: between the pupils, from just under the eyes to above the mouth.
     const cv::Rect cheeks(cvRound(l.x), cvRound(l.y + 0.35 * d), cvRound(d), cvRound(0.95 * d));
     e.cheekSkin = meanIn(faceSkin, cheeks) / 255.0;
+    e.bridgeSkin = meanIn(faceSkin, centred({0.5f * (l.x + r.x), l.y}, 0.4 * d, 0.4 * d)) / 255.0;
+    if (skinFirst && !fitsSkin(e, scan)) return e;
+
+    cv::warpAffine(grey, face, cv::Mat(toImage), size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);
 
     // Rule 5 with the document's patch radius scaled to the face width (EyeConfig::patchRadiusFraction).
     const int radius = std::max(2, static_cast<int>(std::lround(eyes.patchRadiusFraction * size.width)));
@@ -113,7 +115,6 @@ FaceEvidence measureFace(const cv::Mat& grey, const cv::Mat& skin, cv::Point2f l
     const double cheekR = meanIn(face, centred({r.x, r.y + below}, 0.4 * d, 0.3 * d));
     e.eyeBridgeRatio = std::max(ratio(eyeL, bridge), ratio(eyeR, bridge));
     e.eyeCheekRatio = std::max(ratio(eyeL, cheekL), ratio(eyeR, cheekR));
-    e.bridgeSkin = meanIn(faceSkin, centred({0.5f * (l.x + r.x), l.y}, 0.4 * d, 0.4 * d)) / 255.0;
 
     // The mouth is a dark horizontal band about one eye distance under the eyes.
     const cv::Rect mouthBand(cvRound(l.x), cvRound(l.y + 0.8 * d), cvRound(d), cvRound(0.6 * d));

@@ -28,8 +28,11 @@ cv::Matx23d normalisedFaceToImage(cv::Point2f leftEye, cv::Point2f rightEye, con
 cv::Size normalisedFaceSize(const ScanConfig& scan, const FaceBoxConfig& box);
 cv::Point2f normalisedEye(bool right, const ScanConfig& scan, const FaceBoxConfig& box);
 
+// The evidence for the pair. With skinFirst, the grey measurements (the costlier half) are left at
+// their defaults when the skin part fails (fitsSkin), since such a pair is rejected whatever they are.
 FaceEvidence measureFace(const cv::Mat& grey, const cv::Mat& skin, cv::Point2f leftEye, cv::Point2f rightEye,
-                         const ScanConfig& scan, const EyeConfig& eyes, const FaceBoxConfig& box);
+                         const ScanConfig& scan, const EyeConfig& eyes, const FaceBoxConfig& box,
+                         bool skinFirst = false);
 
 // The skin part of the face check: the eye-and-cheek area lies in the image, nose, cheeks and
 // bridge are skin.

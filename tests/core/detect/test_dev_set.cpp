@@ -40,11 +40,11 @@ TEST_CASE("faces-dev: detection figures against the Haar baseline", "[detect][de
                  << viola.faces << " FP " << viola.falsePositives);
     CHECK(mine.images == 12);
     CHECK(mine.faces == 28);
-    // Measured at the default pyramid: 21/28 hits, 3 false positives (README, sixth round: the eye
-    // support in the ranking and the image-adaptive skin model; fifth round 21/4; the mean over 16
-    // pyramid phases, which the README judges by, went from 18.62/4.38 to 19.5/2.75). The false
-    // positive target (<= Haar's 3) is met at this pyramid, the detection-rate target (>= 25) is not.
-    CHECK(mine.hits >= 20);
+    // Measured at the default pyramid: 23/28 hits, 3 false positives (README, seventh round: pyramid
+    // step 1.19 instead of 1.4, 21/3 before; the mean over 16 pyramid phases, which the README judges
+    // by, went from 19.5/2.75 to 21.44/2.5). The false-positive target (<= Haar's 3) is met at this
+    // pyramid, the detection-rate target (>= 25) is not.
+    CHECK(mine.hits >= 22);
     CHECK(mine.falsePositives <= 3);
     // The scoring reproduces faces-dev/BASELINE.md for the Haar cascade (24/28, 3 false positives).
     CHECK(viola.hits == 24);

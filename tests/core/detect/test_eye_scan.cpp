@@ -57,8 +57,10 @@ TEST_CASE("scanFaces: the local valley rule finds the eyes of a dim face that th
     config.scan.localValley = DetectorConfig{}.scan.localValley;
     const std::vector<Face> faces = scanFaces(grey, skin, config);
     REQUIRE(faces.size() == 1);
-    CHECK(cv::norm(faces[0].leftEye - cv::Point2f(125, 140)) < 3.0);
-    CHECK(cv::norm(faces[0].rightEye - cv::Point2f(175, 140)) < 3.0);
+    // Within 8 % of the 50 px eye distance: the level that finds it at pyramid step 1.19 puts the
+    // left block's centre 3.3 px off (3 px was the bound at step 1.4).
+    CHECK(cv::norm(faces[0].leftEye - cv::Point2f(125, 140)) < 4.0);
+    CHECK(cv::norm(faces[0].rightEye - cv::Point2f(175, 140)) < 4.0);
 }
 
 TEST_CASE("scanFaces finds the synthetic face at several sizes", "[detect][scan]") {

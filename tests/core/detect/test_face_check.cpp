@@ -74,3 +74,26 @@ TEST_CASE("measureFace: an eye is its darkest iris-sized spot, so a bright lens 
     const FaceEvidence mean = measureFace(grey, skin, face.leftEye, face.rightEye, scan, EyeConfig{}, FaceBoxConfig{});
     CHECK(mean.eyeCheekRatio > 0.9);
 }
+
+TEST_CASE("measureFace with skinFirst: the same evidence on skin, only the skin part off it", "[detect][facecheck]") {
+    const test::SyntheticFace face = test::makeSyntheticFace();
+    cv::Mat grey, skin(face.image.size(), CV_8U, cv::Scalar(0));
+    cv::cvtColor(face.image, grey, cv::COLOR_BGR2GRAY);
+    cv::ellipse(skin, {150, 160}, {60, 80}, 0, 0, 360, 255, cv::FILLED);
+    const ScanConfig scan;
+    const EyeConfig eyes;
+    const FaceBoxConfig box;
+    const auto same = [](const FaceEvidence& a, const FaceEvidence& b) {
+        return a.inside == b.inside && a.cheekSkin == b.cheekSkin && a.bridgeSkin == b.bridgeSkin &&
+               a.correlation == b.correlation && a.eyeBridgeRatio == b.eyeBridgeRatio &&
+               a.eyeCheekRatio == b.eyeCheekRatio && a.mouthRatio == b.mouthRatio;
+    };
+    const FaceEvidence full = measureFace(grey, skin, face.leftEye, face.rightEye, scan, eyes, box);
+    CHECK(same(measureFace(grey, skin, face.leftEye, face.rightEye, scan, eyes, box, true), full));
+    // Without skin the pair fails fitsSkin: the grey measurements keep their defaults.
+    const cv::Mat noSkin = cv::Mat::zeros(skin.size(), CV_8U);
+    const FaceEvidence offSkin = measureFace(grey, noSkin, face.leftEye, face.rightEye, scan, eyes, box, true);
+    CHECK_FALSE(fitsSkin(offSkin, scan));
+    CHECK(same(offSkin, FaceEvidence{.cheekSkin = 0.0, .bridgeSkin = 0.0, .inside = true}));
+    CHECK(measureFace(grey, noSkin, face.leftEye, face.rightEye, scan, eyes, box).correlation > 0.9);
+}

@@ -1,0 +1,29 @@
+#pragma once
+// Downsampling by area averaging, byte for byte what cv::resize(src, dst, {}, scale, scale,
+// cv::INTER_AREA) gives for a non-integer 1 / scale (OpenCV 4.6's resizeArea_, float weights),
+// computed faster: OpenCV repeats a source row's horizontal pass for each of the (one or two)
+// output rows it straddles. The scan resamples the photo at every pyramid level; cv::resize was a
+// fifth of the detector's time at pyramid step 1.19, resizeArea about half that (README, seventh
+// round).
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+namespace mf::detect {
+
+// Weights reused between calls (DESIGN.md convention 3).
+struct AreaResizeBuffers {
+    struct Weight {
+        int target, source;
+        float alpha;
+    };
+    std::vector<Weight> columns, rows;
+    std::vector<float> rowPass, sum;
+};
+
+// src CV_8UC1; dst must already have the size cv::resize computes (cvRound(src size x scale)); 0 <
+// scale < 1. Integer factors (1 / scale whole) take OpenCV's other, exact-mean path: use cv::resize.
+void resizeArea(const cv::Mat& src, cv::Mat& dst, double scale, AreaResizeBuffers& buffers);
+
+}  // namespace mf::detect

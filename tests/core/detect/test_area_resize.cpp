@@ -1,0 +1,34 @@
+#include "core/detect/area_resize.h"
+
+#include <catch2/catch.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+
+using namespace mf::detect;
+
+TEST_CASE("resizeArea gives cv::resize's INTER_AREA bytes at the scan's pyramid scales", "[detect][resize]") {
+    cv::Mat image(375, 500, CV_8U);
+    cv::RNG rng(7);
+    rng.fill(image, cv::RNG::UNIFORM, 0, 256);
+    cv::GaussianBlur(image, image, {0, 0}, 0.7);  // smooth and rough regions both
+    AreaResizeBuffers buffers;
+    int compared = 0;
+    for (const cv::Size size : {cv::Size(500, 375), cv::Size(641, 479), cv::Size(333, 640)}) {
+        cv::Mat source;
+        cv::resize(image, source, size, 0, 0, cv::INTER_LINEAR);
+        for (const double step : {1.4, 1.19})
+            for (double face = 42.0; face <= std::min(size.width, size.height); face *= step) {
+                const double scale = 40.0 / face;
+                if (std::abs(1.0 / scale - std::round(1.0 / scale)) < 1e-12) continue;  // OpenCV's exact-mean path
+                cv::Mat expected;
+                cv::resize(source, expected, {}, scale, scale, cv::INTER_AREA);
+                cv::Mat ours(expected.size(), CV_8U);
+                resizeArea(source, ours, scale, buffers);
+                INFO("size " << size << " scale " << scale);
+                REQUIRE(cv::norm(ours, expected, cv::NORM_INF) == 0.0);
+                ++compared;
+            }
+    }
+    CHECK(compared > 40);
+}
