@@ -25,6 +25,19 @@ std::vector<Surface<double>> blendOnCpu(std::vector<Surface<double>> surfaces, s
     return surfaces;
 }
 
+// Blends with `weights` and evaluates on the GPU, against the CPU blend evaluated in double.
+test::Parity blendAndCompare(Context& context, MorphBlender& blender, const ComputeEvaluator& compute,
+                             const std::vector<Surface<double>>& surfaces, std::span<const DeltaNet> deltas,
+                             std::span<const double> weights) {
+    REQUIRE(blender.setWeights(weights).ok());
+    context.runOnce([&](VkCommandBuffer cmd) {
+        blender.record(cmd);
+        compute.record(cmd);
+    });
+    const auto expected = blendOnCpu(surfaces, deltas, weights);
+    return test::compareWithReference(expected, test::gridSamples(compute.grid()), compute.readVertices());
+}
+
 }  // namespace
 
 TEST_CASE("GPU morph blending equals the CPU blend, frame after frame", "[engine][morph-blender]") {
@@ -41,14 +54,7 @@ TEST_CASE("GPU morph blending equals the CPU blend, frame after frame", "[engine
     REQUIRE(blender.ok());
     auto compute = ComputeEvaluator::create(*context, **model, 17);
     for (const std::vector<double>& weights : {std::vector<double>{0.7, -0.3, 1.2}, {0.0, 0.0, 0.0}, {1.0, 1.0, 0.5}}) {
-        REQUIRE((*blender)->setWeights(weights).ok());
-        context->runOnce([&](VkCommandBuffer cmd) {
-            (*blender)->record(cmd);
-            (*compute)->record(cmd);
-        });
-        const auto expected = blendOnCpu(surfaces, deltas, weights);
-        const test::Parity parity =
-            test::compareWithReference(expected, test::gridSamples((*compute)->grid()), (*compute)->readVertices());
+        const test::Parity parity = blendAndCompare(*context, **blender, **compute, surfaces, deltas, weights);
         INFO("weights " << weights[0] << " " << weights[1] << " " << weights[2] << ": position "
                         << parity.maxPositionError << ", normal " << parity.maxNormalDegrees);
         CHECK(parity.maxPositionError <= 2e-6);
@@ -75,14 +81,7 @@ TEST_CASE("local morph targets blend exactly where they move points, past 32 tar
     auto compute = ComputeEvaluator::create(*context, **model, 17);
     std::vector<double> weights(34, 0.5);
     weights[31] = 1.0;
-    REQUIRE((*blender)->setWeights(weights).ok());
-    context->runOnce([&](VkCommandBuffer cmd) {
-        (*blender)->record(cmd);
-        (*compute)->record(cmd);
-    });
-    const auto expected = blendOnCpu(surfaces, deltas, weights);
-    const test::Parity parity =
-        test::compareWithReference(expected, test::gridSamples((*compute)->grid()), (*compute)->readVertices());
+    const test::Parity parity = blendAndCompare(*context, **blender, **compute, surfaces, deltas, weights);
     CHECK(parity.maxPositionError <= 2e-6);
     CHECK(parity.maxNormalDegrees <= 0.01);
     test::requireNoValidationErrors(*context);

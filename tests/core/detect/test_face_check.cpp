@@ -14,6 +14,17 @@ cv::Point2f apply(const cv::Matx23d& m, cv::Point2f p) {
             static_cast<float>(m(1, 0) * p.x + m(1, 1) * p.y + m(1, 2))};
 }
 
+// The synthetic face's grey image and a skin mask: an ellipse over its face.
+struct FaceImages {
+    cv::Mat grey, skin;
+};
+FaceImages greyAndSkin(const test::SyntheticFace& face) {
+    FaceImages out{cv::Mat(), cv::Mat(face.image.size(), CV_8U, cv::Scalar(0))};
+    cv::cvtColor(face.image, out.grey, cv::COLOR_BGR2GRAY);
+    cv::ellipse(out.skin, {150, 160}, {60, 80}, 0, 0, 360, 255, cv::FILLED);
+    return out;
+}
+
 }  // namespace
 
 TEST_CASE("the normalised face maps its canonical eyes onto the image's eyes", "[detect][facecheck]") {
@@ -32,9 +43,7 @@ TEST_CASE("the normalised face maps its canonical eyes onto the image's eyes", "
 
 TEST_CASE("measureFace: the synthetic face passes, a shifted pair does not", "[detect][facecheck]") {
     const test::SyntheticFace face = test::makeSyntheticFace();
-    cv::Mat grey, skin(face.image.size(), CV_8U, cv::Scalar(0));
-    cv::cvtColor(face.image, grey, cv::COLOR_BGR2GRAY);
-    cv::ellipse(skin, {150, 160}, {60, 80}, 0, 0, 360, 255, cv::FILLED);
+    const auto [grey, skin] = greyAndSkin(face);
     const ScanConfig scan;
     const EyeConfig eyes;
     const FaceBoxConfig box;
@@ -62,9 +71,7 @@ TEST_CASE("measureFace: an eye is its darkest iris-sized spot, so a bright lens 
         cv::circle(face.image, cv::Point(eye), 12, {235, 235, 235}, cv::FILLED);
         cv::circle(face.image, cv::Point(eye) + cv::Point(4, 0), 5, {40, 40, 40}, cv::FILLED);
     }
-    cv::Mat grey, skin(face.image.size(), CV_8U, cv::Scalar(0));
-    cv::cvtColor(face.image, grey, cv::COLOR_BGR2GRAY);
-    cv::ellipse(skin, {150, 160}, {60, 80}, 0, 0, 360, 255, cv::FILLED);
+    const auto [grey, skin] = greyAndSkin(face);
     ScanConfig scan;
     const FaceEvidence spot = measureFace(grey, skin, face.leftEye, face.rightEye, scan, EyeConfig{}, FaceBoxConfig{});
     CHECK(spot.eyeCheekRatio < 0.7);
@@ -77,9 +84,7 @@ TEST_CASE("measureFace: an eye is its darkest iris-sized spot, so a bright lens 
 
 TEST_CASE("measureFace with skinFirst: the same evidence on skin, only the skin part off it", "[detect][facecheck]") {
     const test::SyntheticFace face = test::makeSyntheticFace();
-    cv::Mat grey, skin(face.image.size(), CV_8U, cv::Scalar(0));
-    cv::cvtColor(face.image, grey, cv::COLOR_BGR2GRAY);
-    cv::ellipse(skin, {150, 160}, {60, 80}, 0, 0, 360, 255, cv::FILLED);
+    const auto [grey, skin] = greyAndSkin(face);
     const ScanConfig scan;
     const EyeConfig eyes;
     const FaceBoxConfig box;
