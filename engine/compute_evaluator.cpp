@@ -32,8 +32,8 @@ uint32_t groups(size_t count) {
 
 // Each surface's grid rows in blocks of about kPointsPerBlock points, the surfaces without the
 // degenerate-normal rule first, so that each pipeline variant takes one dispatch over its blocks.
-void ComputeEvaluator::planBlocks(std::span<const int> firstParameters) {
-    blocks_.clear();
+std::vector<gpu::GpuGridBlock> ComputeEvaluator::planBlocks(std::span<const int> firstParameters) {
+    std::vector<gpu::GpuGridBlock> blocks;
     runs_.clear();
     for (int rule : {0, 1})
         for (int s = 0; s < model_.surfaceCount(); ++s) {
@@ -42,11 +42,12 @@ void ComputeEvaluator::planBlocks(std::span<const int> firstParameters) {
             const int gridU = static_cast<int>(g.u.size()), gridV = static_cast<int>(g.v.size());
             const int first = firstParameters[static_cast<size_t>(s)];
             const int rows = std::clamp(kPointsPerBlock / gridV, 1, gridU);
-            runs_.push_back({s, static_cast<int>(blocks_.size()), 0, rule == 1});
+            runs_.push_back({s, static_cast<int>(blocks.size()), 0, rule == 1});
             for (int row = 0; row < gridU; row += rows)
-                blocks_.push_back({s, row, std::min(rows, gridU - row), gridV, g.firstVertex, first, first + gridU, 0});
-            runs_.back().blocks = static_cast<int>(blocks_.size()) - runs_.back().firstBlock;
+                blocks.push_back({s, row, std::min(rows, gridU - row), gridV, g.firstVertex, first, first + gridU, 0});
+            runs_.back().blocks = static_cast<int>(blocks.size()) - runs_.back().firstBlock;
         }
+    return blocks;
 }
 
 Result<std::unique_ptr<ComputeEvaluator>> ComputeEvaluator::create(Context& context, const GpuModel& model, int grid) {
@@ -91,7 +92,7 @@ Status ComputeEvaluator::setGrid(int grid) {
         parameters.insert(parameters.end(), g.u.begin(), g.u.end());
         parameters.insert(parameters.end(), g.v.begin(), g.v.end());
     }
-    planBlocks(firstParameters);
+    const std::vector<gpu::GpuGridBlock> blocks = planBlocks(firstParameters);
     const auto& copies = grid_.seamCopies;
     static_assert(sizeof(copies[0]) == 2 * sizeof(int));  // seam_copy.comp's ivec2
     constexpr VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
@@ -103,8 +104,8 @@ Status ComputeEvaluator::setGrid(int grid) {
     parameters_.upload(0, std::as_bytes(std::span(parameters)));
     copies_ = Buffer(context_, std::max<size_t>(copies.size(), 1) * sizeof(copies[0]), storage, MemoryUse::GpuOnly);
     if (!copies.empty()) copies_.upload(0, std::as_bytes(std::span(copies)));
-    blockTable_ = Buffer(context_, blocks_.size() * sizeof(gpu::GpuGridBlock), storage, MemoryUse::GpuOnly);
-    blockTable_.upload(0, std::as_bytes(std::span(blocks_)));
+    blockTable_ = Buffer(context_, blocks.size() * sizeof(gpu::GpuGridBlock), storage, MemoryUse::GpuOnly);
+    blockTable_.upload(0, std::as_bytes(std::span(blocks)));
 
     const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kOutputBindings};
     output_ = allocateDescriptorSet(context_.device(), outputLayout_.get(), std::span(&poolSize, 1));

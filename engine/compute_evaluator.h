@@ -36,7 +36,8 @@ public:
 
 private:
     ComputeEvaluator(Context& context, const GpuModel& model) : context_(context), model_(model) {}
-    void planBlocks(std::span<const int> firstParameters);
+    // The evaluation's workgroups; sets runs_.
+    std::vector<gpu::GpuGridBlock> planBlocks(std::span<const int> firstParameters);
 
     struct BlockRun {  // one surface's blocks in the block table
         int surface, firstBlock, blocks;
@@ -46,13 +47,12 @@ private:
     Context& context_;
     const GpuModel& model_;
     ComputeGrid grid_;
-    std::vector<gpu::GpuGridBlock> blocks_;
     std::vector<BlockRun> runs_;  // in block-table order
     Buffer vertices_;
     Buffer columns_;     // GpuBasisColumn per surface and grid column, tabulated at creation
     Buffer parameters_;  // every surface's u, then v samples (float)
     Buffer copies_;      // grid_.seamCopies
-    Buffer blockTable_;  // blocks_
+    Buffer blockTable_;  // planBlocks()
     vk::UniquePipeline seamCopy_, tabulate_;
     vk::UniqueDescriptorSetLayout outputLayout_;
     vk::UniquePipelineLayout pipelineLayout_;
