@@ -34,9 +34,8 @@ struct RenderFigure {
 
 // The editing default: the compute path at the editor's adaptive grid for this view (samples about
 // kDefaultComputeEdgePixels apart on screen), one sample per pixel, only drawn (the camera moved).
-int gDefaultGrid = 0;
-bool isDefault(const RenderFigure& f) {
-    return f.path == "compute" && f.level == gDefaultGrid && f.samples == kEditorSamples;
+bool isDefault(const RenderFigure& f, int defaultGrid) {
+    return f.path == "compute" && f.level == defaultGrid && f.samples == kEditorSamples;
 }
 
 Camera benchCamera(std::span<const Surface<double>> surfaces, glm::vec3& centre) {
@@ -200,13 +199,13 @@ int benchGpu(CommandArgs args) {
     for (int level : {4, 8, 16, 32, 0}) frames.push_back(benchTessellation(c, **model, surfaces, level, kEditorSamples));
     glm::vec3 centre;
     const float pixels = pixelsPerUnit(benchCamera(surfaces, centre), centre, 720.0f);
-    gDefaultGrid = adaptiveComputeGrid(ladderSpacings(surfaces, (*model)->patches(), (*model)->seams()), pixels,
-                                       kDefaultComputeEdgePixels);
+    const int defaultGrid = adaptiveComputeGrid(ladderSpacings(surfaces, (*model)->patches(), (*model)->seams()), pixels,
+                                                kDefaultComputeEdgePixels);
     std::vector<int> grids = {17, 25, 33, 65};
-    if (std::find(grids.begin(), grids.end(), gDefaultGrid) == grids.end()) grids.push_back(gDefaultGrid);
+    if (std::find(grids.begin(), grids.end(), defaultGrid) == grids.end()) grids.push_back(defaultGrid);
     std::sort(grids.begin(), grids.end());
     for (int grid : grids) add(benchCompute(c, **model, surfaces, grid, kEditorSamples));
-    add(benchCompute(c, **model, surfaces, gDefaultGrid, kRenderSamples));
+    add(benchCompute(c, **model, surfaces, defaultGrid, kRenderSamples));
 
     if (json) {
         JsonWriter out;
@@ -215,7 +214,7 @@ int benchGpu(CommandArgs args) {
         out.key("patches").value((*model)->patchCount()).key("grid").value(kGrid);
         out.key("compute_pts_per_s").value(points / gpuTime.medianSeconds);
         out.key("cpu_grid_pts_per_s").value(points / cpuTime.medianSeconds);
-        out.key("default_grid").value(gDefaultGrid).key("default_sample_pixels").value(kDefaultComputeEdgePixels);
+        out.key("default_grid").value(defaultGrid).key("default_sample_pixels").value(kDefaultComputeEdgePixels);
         out.key("edit_grid").value(kEditGrid).key("edit_to_result_ms").value(editTime.medianSeconds * 1e3);
         out.key("render").beginArray();
         for (const RenderFigure& f : frames) {
@@ -226,7 +225,7 @@ int benchGpu(CommandArgs args) {
                 out.key(f.path == "tessellation" ? "tess" : "grid").value(f.level);
             out.key("samples").value(f.samples).key("frame_ms").value(f.frameMs).key("triangles").value(static_cast<long long>(f.triangles));
             out.key("evaluations").value(static_cast<long long>(f.evaluations));
-            out.key("default").value(isDefault(f)).endObject();
+            out.key("default").value(isDefault(f, defaultGrid)).endObject();
         }
         out.endArray();
         writeMachine(out);
@@ -246,7 +245,7 @@ int benchGpu(CommandArgs args) {
         std::printf("  frame 1280x720 x%d %-16s %s %-8s %7.2f ms  %8llu triangles%s\n", f.samples, f.path.c_str(),
                     f.path == "tessellation" ? "tess" : f.path == "empty" ? "    " : "grid",
                     f.path == "empty" ? "" : f.level > 0 ? std::to_string(f.level).c_str() : "adaptive", f.frameMs,
-                    static_cast<unsigned long long>(f.triangles), isDefault(f) ? "  (default)" : "");
+                    static_cast<unsigned long long>(f.triangles), isDefault(f, defaultGrid) ? "  (default)" : "");
     return 0;
 }
 

@@ -370,8 +370,9 @@ Status Editor::drawFrame(bool capture) {
         staleSurfaces_.clear();  // a blend moves every surface
     }
     // The compute path, created or re-planned for the panel's grid or, with the adaptive grid, a zoom.
-    if (settings_.computePath && gpuModel_ && wantedComputeGrid() != meshGrid_)
-        if (Status s = setComputeGrid(wantedComputeGrid()); !s) setMessage(s.message(), true);
+    if (settings_.computePath && gpuModel_)
+        if (const int grid = wantedComputeGrid(); grid != meshGrid_)
+            if (Status s = setComputeGrid(grid); !s) setMessage(s.message(), true);
 
     uint32_t image = 0;
     VkResult acquired =
