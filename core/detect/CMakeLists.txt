@@ -12,6 +12,7 @@ add_library(mimicface_detect STATIC
   eye_classifier.cpp
   eye_scan.cpp
   block_components.cpp
+  run_components.cpp
   area_resize.cpp
   face_box.cpp
   ranking.cpp

@@ -1,9 +1,10 @@
 #pragma once
 // The valley blocks of a binary image as the scan reads them (eye_scan.cpp): its 8-connected
 // components, in the order cv::findContours (RETR_CCOMP) lists their outer contours, each with the
-// moments of the pixels its outer contour drawn filled and ANDed with the image holds. Found by one
-// raster scan with flood fills instead of contour tracing (ninth round: findContours was a tenth of
-// the detector's time); only a component with holes (rare) has its outer contour traced and drawn.
+// moments of the pixels its outer contour drawn filled and ANDed with the image holds. Found from the
+// image's runs of set pixels, joined row to row, with the moments summed in closed form per run
+// (instead of contour tracing, ninth round, then pixel-by-pixel flood fills, tenth round); only a
+// component with holes (rare) has its outer contour traced and drawn.
 
 #include <opencv2/imgproc.hpp>
 

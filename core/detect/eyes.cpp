@@ -1,6 +1,7 @@
 #include "core/detect/eyes.h"
 
 #include "core/detect/face_box.h"
+#include "core/detect/run_components.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -103,16 +104,16 @@ double valleyThreshold(const cv::Mat& valley, const cv::Mat& inside, double frac
 
 // Rules 1-3 on the labelled valley blocks.
 std::vector<Block> eyeBlocks(const cv::Mat& binary, double candidateArea, int peakRow, const EyeConfig& config) {
-    cv::Mat labels, stats, centroids;
-    const int count = cv::connectedComponentsWithStats(binary, labels, stats, centroids, 8, CV_32S);
+    thread_local RunComponents found;
+    found.find(binary, 8);
     std::vector<Block> blocks;
-    for (int i = 1; i < count; ++i) {
-        const double area = stats.at<int>(i, cv::CC_STAT_AREA);
+    for (const int i : found.labelOrder()) {  // cv::connectedComponents' order
+        const RunComponent& component = found.components()[static_cast<size_t>(i)];
+        const double area = static_cast<double>(component.area);
         const double ratio = area / candidateArea;
         if (ratio < config.minAreaRatio || ratio > config.maxAreaRatio) continue;  // rule 2
-        const cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
-                           stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
-        const cv::Moments m = cv::moments(labels(box) == i, true);
+        const cv::Rect box = component.box;
+        const cv::Moments m = component.moments();
         const cv::Point2f centre(box.x + static_cast<float>(m.m10 / m.m00), box.y + static_cast<float>(m.m01 / m.m00));
         if (centre.y > config.upperFraction * binary.rows) continue;                        // rule 2
         if (std::abs(centre.y - peakRow) > config.peakTolerance * binary.rows) continue;     // rule 1

@@ -1,5 +1,7 @@
 #include "core/detect/regions.h"
 
+#include "core/detect/run_components.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -27,16 +29,14 @@ cv::Mat fillHoles(const cv::Mat& regionMask, double maxHoleFraction) {
     cv::Mat padded;
     cv::copyMakeBorder(regionMask, padded, 2, 2, 2, 2, cv::BORDER_CONSTANT, 0);
     cv::morphologyEx(padded, padded, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
-    cv::Mat holes = padded == 0;
-    cv::floodFill(holes, cv::Point(0, 0), 0);  // what remains was not reached from the border
-    cv::Mat labels, stats, centroids;
-    const int count = cv::connectedComponentsWithStats(holes, labels, stats, centroids, 4, CV_32S);
+    RunComponents holes;  // 4-connected regions of unset pixels; the one through the corner is outside
+    holes.find(padded, 4, false);
     const double maxHole = maxHoleFraction * regionMask.total();
-    for (int i = 1; i < count; ++i) {
-        if (stats.at<int>(i, cv::CC_STAT_AREA) > maxHole) continue;
-        const cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
-                           stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
-        padded(box).setTo(255, labels(box) == i);  // within the hole's box: not a full-image mask per hole
+    for (size_t i = 0; i < holes.components().size(); ++i) {
+        const RunComponent& hole = holes.components()[i];
+        const PixelRun& first = holes.runs()[static_cast<size_t>(hole.firstRun)];
+        if ((first.y == 0 && first.x0 == 0) || hole.area > maxHole) continue;
+        holes.draw(static_cast<int>(i), padded, 255);
     }
     return padded(cv::Rect(2, 2, regionMask.cols, regionMask.rows)).clone();
 }
@@ -48,18 +48,16 @@ bool passesAspectRule(cv::Size size, double maxAspect) {
 
 namespace {
 
-// Labels the mask and calls visit(box, regionMask, area) for every region of at least minArea.
+// Labels the mask and calls visit(box, regionMask, area) for every region of at least minArea, in
+// cv::connectedComponents' order.
 template <class Visit>
 void forEachRegion(const cv::Mat& mask, double minArea, Visit visit) {
-    cv::Mat labels, stats, centroids;
-    // Grana's block-based algorithm: the same labels, about 3x faster than OpenCV 4.6's default here.
-    const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S, cv::CCL_GRANA);
-    for (int i = 1; i < count; ++i) {
-        const int area = stats.at<int>(i, cv::CC_STAT_AREA);
-        if (area < minArea) continue;
-        const cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
-                           stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
-        visit(box, cv::Mat(labels(box) == i), area);
+    RunComponents found;  // not shared: visit labels parts of the region
+    found.find(mask, 8);
+    for (const int i : found.labelOrder()) {
+        const RunComponent& region = found.components()[static_cast<size_t>(i)];
+        if (static_cast<double>(region.area) < minArea) continue;
+        visit(region.box, found.mask(i), static_cast<int>(region.area));
     }
 }
 

@@ -13,6 +13,7 @@ add_executable(detect_tests
   test_eye_classifier.cpp
   test_eye_scan.cpp
   test_block_components.cpp
+  test_run_components.cpp
   test_area_resize.cpp
   test_face_box.cpp
   test_ranking.cpp
