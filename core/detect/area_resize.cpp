@@ -1,5 +1,7 @@
 #include "core/detect/area_resize.h"
 
+#include <opencv2/core/hal/intrin.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -21,59 +23,102 @@ void areaWeights(int sourceSize, int targetSize, double cell, std::vector<AreaRe
     }
 }
 
-// The column table as a fixed number of terms per target (AreaResizeBuffers::columnTerms), each
-// target's terms in the table's order, padded with zero weights on its last source.
+// The column table as columnStride weights per target (a multiple of 4, the vector width of the
+// horizontal pass), each target's in the table's order from its first source, padded with zero weights.
 void padColumns(int targetSize, AreaResizeBuffers& b) {
     std::vector<int> count(static_cast<size_t>(targetSize), 0);
-    for (const AreaResizeBuffers::Weight& w : b.columns) ++count[static_cast<size_t>(w.target)];
-    const int terms = std::max(1, *std::max_element(count.begin(), count.end()));
-    b.columnTerms = terms;
-    b.columnSource.assign(static_cast<size_t>(targetSize * terms), 0);
-    b.columnAlpha.assign(static_cast<size_t>(targetSize * terms), 0.f);
-    std::fill(count.begin(), count.end(), 0);
+    b.columnFirst.assign(static_cast<size_t>(targetSize), -1);
     for (const AreaResizeBuffers::Weight& w : b.columns) {
-        const size_t at = static_cast<size_t>(w.target * terms + count[static_cast<size_t>(w.target)]++);
-        b.columnSource[at] = w.source;
-        b.columnAlpha[at] = w.alpha;
-        for (size_t pad = at + 1; pad % static_cast<size_t>(terms) != 0; ++pad) b.columnSource[pad] = w.source;
+        ++count[static_cast<size_t>(w.target)];
+        int& first = b.columnFirst[static_cast<size_t>(w.target)];
+        if (first < 0) first = w.source;
     }
+    b.columnStride = (*std::max_element(count.begin(), count.end()) + 3) / 4 * 4;
+    b.columnAlpha.assign(static_cast<size_t>(targetSize * b.columnStride), 0.f);
+    std::fill(count.begin(), count.end(), 0);
+    for (const AreaResizeBuffers::Weight& w : b.columns)
+        b.columnAlpha[static_cast<size_t>(w.target * b.columnStride + count[static_cast<size_t>(w.target)]++)] = w.alpha;
 }
 
-// The horizontal pass of one source row into `out` (target width floats), in OpenCV's order: each
-// target's terms summed from 0 in the table's order (the padding adds zeros). Four targets are summed
-// side by side: each sum is a chain of dependent additions, and four chains keep the CPU busy where
-// one waits for each addition. Terms is a template parameter for the common counts, so that the
-// compiler unrolls the sums.
-template <int Terms>
-void rowPassFixed(const uchar* row, const AreaResizeBuffers& b, int terms, float* out, size_t width) {
-    const size_t n = static_cast<size_t>(Terms > 0 ? Terms : terms);
-    const int* source = b.columnSource.data();
+// A source row as floats (exact), followed by columnStride zeros that the padded weights read.
+void loadRow(const uchar* row, int width, AreaResizeBuffers& b) {
+    b.sourceRow.resize(static_cast<size_t>(width + b.columnStride));
+    float* out = b.sourceRow.data();
+    int x = 0;
+    for (; x + 16 <= width; x += 16) {
+        cv::v_uint16x8 low, high;
+        cv::v_expand(cv::v_load(row + x), low, high);
+        cv::v_uint32x4 parts[4];
+        cv::v_expand(low, parts[0], parts[1]);
+        cv::v_expand(high, parts[2], parts[3]);
+        for (int i = 0; i < 4; ++i) cv::v_store(out + x + 4 * i, cv::v_cvt_f32(cv::v_reinterpret_as_s32(parts[i])));
+    }
+    for (; x < width; ++x) out[x] = row[x];
+    std::fill(out + width, out + width + b.columnStride, 0.f);
+}
+
+// One target's horizontal sum in OpenCV's order: its terms summed from 0 in the table's order.
+float targetSum(const float* source, const float* alpha, int terms) {
+    float sum = 0.f;
+    for (int k = 0; k < terms; ++k) sum += source[k] * alpha[k];
+    return sum;
+}
+
+// The horizontal pass of b.sourceRow into b.rowPass, four targets at a time: each target's terms are
+// loaded and multiplied four at a time, and after a 4 x 4 transpose the vectors of the four targets'
+// first, second, ... terms are added in that order, so each target's sum takes the same additions in
+// the same order as targetSum (0 + p0 = p0 exactly).
+void rowPass(AreaResizeBuffers& b) {
+    const float* row = b.sourceRow.data();
     const float* alpha = b.columnAlpha.data();
-    size_t t = 0;
-    for (; t + 4 <= width; t += 4, source += 4 * n, alpha += 4 * n) {
-        float s0 = 0.f, s1 = 0.f, s2 = 0.f, s3 = 0.f;
-        for (size_t k = 0; k < n; ++k) {
-            s0 += row[source[k]] * alpha[k];
-            s1 += row[source[n + k]] * alpha[n + k];
-            s2 += row[source[2 * n + k]] * alpha[2 * n + k];
-            s3 += row[source[3 * n + k]] * alpha[3 * n + k];
+    const int* first = b.columnFirst.data();
+    const int width = static_cast<int>(b.rowPass.size()), stride = b.columnStride;
+    float* out = b.rowPass.data();
+    int t = 0;
+    // The products of terms k..k + 3 of targets t..t + 3, transposed: q[i] holds term k + i of each.
+    const auto terms = [&](int t, int k, cv::v_float32x4 (&q)[4]) {
+        cv::v_float32x4 p[4];
+        for (int j = 0; j < 4; ++j) p[j] = cv::v_load(row + first[t + j] + k) * cv::v_load(alpha + (t + j) * stride + k);
+        cv::v_transpose4x4(p[0], p[1], p[2], p[3], q[0], q[1], q[2], q[3]);
+    };
+    for (; t + 4 <= width; t += 4) {
+        cv::v_float32x4 q[4];
+        terms(t, 0, q);
+        cv::v_float32x4 sum = ((q[0] + q[1]) + q[2]) + q[3];
+        for (int k = 4; k < stride; k += 4) {
+            terms(t, k, q);
+            sum = (((sum + q[0]) + q[1]) + q[2]) + q[3];
         }
-        out[t] = s0, out[t + 1] = s1, out[t + 2] = s2, out[t + 3] = s3;
+        cv::v_store(out + t, sum);
     }
-    for (; t < width; ++t, source += n, alpha += n) {
-        float sum = 0.f;
-        for (size_t k = 0; k < n; ++k) sum += row[source[k]] * alpha[k];
-        out[t] = sum;
-    }
+    for (; t < width; ++t) out[t] = targetSum(row + first[t], alpha + t * stride, stride);
 }
 
-void rowPass(const uchar* row, const AreaResizeBuffers& b, std::vector<float>& out) {
-    switch (b.columnTerms) {
-        case 2: return rowPassFixed<2>(row, b, 2, out.data(), out.size());
-        case 3: return rowPassFixed<3>(row, b, 3, out.data(), out.size());
-        case 4: return rowPassFixed<4>(row, b, 4, out.data(), out.size());
-        default: return rowPassFixed<0>(row, b, b.columnTerms, out.data(), out.size());
+// sum = beta * rowPass (start) or sum += beta * rowPass, in vectors (the same multiply, then add).
+void accumulate(AreaResizeBuffers& b, float beta, bool start) {
+    float* sum = b.sum.data();
+    const float* row = b.rowPass.data();
+    const int width = static_cast<int>(b.sum.size());
+    const cv::v_float32x4 scale = cv::v_setall_f32(beta);
+    int x = 0;
+    for (; x + 4 <= width; x += 4) {
+        const cv::v_float32x4 term = scale * cv::v_load(row + x);
+        cv::v_store(sum + x, start ? term : cv::v_load(sum + x) + term);
     }
+    for (; x < width; ++x) sum[x] = start ? beta * row[x] : sum[x] + beta * row[x];
+}
+
+// A finished target row: saturate_cast<uchar>(sum), i.e. rounded to nearest even (cvRound) and clamped.
+void storeRow(const std::vector<float>& sum, uchar* out) {
+    const int width = static_cast<int>(sum.size());
+    int x = 0;
+    for (; x + 16 <= width; x += 16) {
+        const float* s = sum.data() + x;
+        const cv::v_int16x8 low = cv::v_pack(cv::v_round(cv::v_load(s)), cv::v_round(cv::v_load(s + 4)));
+        const cv::v_int16x8 high = cv::v_pack(cv::v_round(cv::v_load(s + 8)), cv::v_round(cv::v_load(s + 12)));
+        cv::v_store(out + x, cv::v_pack_u(low, high));
+    }
+    for (; x < width; ++x) out[x] = cv::saturate_cast<uchar>(sum[static_cast<size_t>(x)]);
 }
 
 }  // namespace
@@ -97,21 +142,20 @@ void resizeArea(const cv::Mat& src, cv::Mat& dst, double scale, AreaResizeBuffer
     padColumns(dst.cols, b);
     const size_t width = static_cast<size_t>(dst.cols);
     b.rowPass.resize(width);
-    b.sum.assign(width, 0.f);
+    b.sum.resize(width);
     int target = b.rows.empty() ? 0 : b.rows.front().target, passed = -1;
+    bool start = true;
     for (const AreaResizeBuffers::Weight& r : b.rows) {
-        if (r.source != passed) rowPass(src.ptr<uchar>(r.source), b, b.rowPass), passed = r.source;
-        const float beta = r.alpha;
+        if (r.source != passed) loadRow(src.ptr<uchar>(r.source), src.cols, b), rowPass(b), passed = r.source;
         if (r.target != target) {  // a target row is complete
-            uchar* out = dst.ptr<uchar>(target);
-            for (size_t x = 0; x < width; ++x) out[x] = cv::saturate_cast<uchar>(b.sum[x]), b.sum[x] = beta * b.rowPass[x];
+            storeRow(b.sum, dst.ptr<uchar>(target));
             target = r.target;
-        } else {
-            for (size_t x = 0; x < width; ++x) b.sum[x] += beta * b.rowPass[x];
+            start = true;
         }
+        accumulate(b, r.alpha, start);
+        start = false;
     }
-    uchar* out = dst.ptr<uchar>(target);
-    for (size_t x = 0; x < width; ++x) out[x] = cv::saturate_cast<uchar>(b.sum[x]);
+    storeRow(b.sum, dst.ptr<uchar>(target));
 }
 
 }  // namespace mf::detect

@@ -19,12 +19,13 @@ struct AreaResizeBuffers {
         float alpha;
     };
     std::vector<Weight> columns, rows;
-    // The columns' terms as `columnTerms` per target, padded with zero weights (adding 0 changes no
-    // sum), so that the horizontal pass has no branch on where a target's terms end.
-    int columnTerms = 0;
-    std::vector<int> columnSource;
+    // A target column's sources are consecutive: from columnFirst[t], columnStride weights each,
+    // padded with zero weights (adding 0 changes no sum), so that the horizontal pass has no branch on
+    // where a target's terms end, and four targets' terms load as four vectors.
+    int columnStride = 0;
+    std::vector<int> columnFirst;
     std::vector<float> columnAlpha;
-    std::vector<float> rowPass, sum;
+    std::vector<float> sourceRow, rowPass, sum;  // sourceRow: a source row as floats, then zeros
     std::vector<cv::Mat> sourcePlanes, targetPlanes;  // of a colour image
 };
 
