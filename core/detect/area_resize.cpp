@@ -1,8 +1,10 @@
 #include "core/detect/area_resize.h"
 
 #include <opencv2/core/hal/intrin.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 
 namespace mf::detect {
@@ -121,24 +123,20 @@ void storeRow(const std::vector<float>& sum, uchar* out) {
     for (; x < width; ++x) out[x] = cv::saturate_cast<uchar>(sum[static_cast<size_t>(x)]);
 }
 
-}  // namespace
-
-void resizeArea(const cv::Mat& src, cv::Mat& dst, double scale, AreaResizeBuffers& b) {
-    CV_Assert((src.type() == CV_8UC1 || src.type() == CV_8UC3) && dst.type() == src.type() && scale > 0.0 &&
-              scale < 1.0);
+// OpenCV's resizeArea_ with source cells of cellX x cellY target pixels (its scale_x, scale_y).
+void resizeByCells(const cv::Mat& src, cv::Mat& dst, double cellX, double cellY, AreaResizeBuffers& b) {
     if (src.channels() == 3) {  // OpenCV's sums run per channel in the same order: one plane at a time
         cv::split(src, b.sourcePlanes);
         b.targetPlanes.resize(3);
         for (int c = 0; c < 3; ++c) {
             b.targetPlanes[c].create(dst.size(), CV_8UC1);
-            resizeArea(b.sourcePlanes[c], b.targetPlanes[c], scale, b);
+            resizeByCells(b.sourcePlanes[c], b.targetPlanes[c], cellX, cellY, b);
         }
         cv::merge(b.targetPlanes, dst);
         return;
     }
-    const double cell = 1.0 / scale;  // OpenCV's scale_x = 1 / inv_scale_x
-    areaWeights(src.cols, dst.cols, cell, b.columns);
-    areaWeights(src.rows, dst.rows, cell, b.rows);
+    areaWeights(src.cols, dst.cols, cellX, b.columns);
+    areaWeights(src.rows, dst.rows, cellY, b.rows);
     padColumns(dst.cols, b);
     const size_t width = static_cast<size_t>(dst.cols);
     b.rowPass.resize(width);
@@ -156,6 +154,27 @@ void resizeArea(const cv::Mat& src, cv::Mat& dst, double scale, AreaResizeBuffer
         start = false;
     }
     storeRow(b.sum, dst.ptr<uchar>(target));
+}
+
+}  // namespace
+
+void resizeArea(const cv::Mat& src, cv::Mat& dst, double scale, AreaResizeBuffers& b) {
+    CV_Assert((src.type() == CV_8UC1 || src.type() == CV_8UC3) && dst.type() == src.type() && scale > 0.0 &&
+              scale < 1.0);
+    resizeByCells(src, dst, 1.0 / scale, 1.0 / scale, b);  // OpenCV's scale_x = 1 / inv_scale_x
+}
+
+void resizeAreaTo(const cv::Mat& src, cv::Mat& dst, AreaResizeBuffers& b) {
+    CV_Assert((src.type() == CV_8UC1 || src.type() == CV_8UC3) && dst.type() == src.type() && !src.empty() &&
+              !dst.empty());
+    // cv::resize with a target size: inv_scale = target / source per axis, scale = 1 / inv_scale.
+    const double cellX = 1.0 / (static_cast<double>(dst.cols) / src.cols);
+    const double cellY = 1.0 / (static_cast<double>(dst.rows) / src.rows);
+    const auto whole = [](double cell) { return std::abs(cell - cv::saturate_cast<int>(cell)) < DBL_EPSILON; };
+    if (cellX >= 1.0 && cellY >= 1.0 && !(whole(cellX) && whole(cellY)))
+        resizeByCells(src, dst, cellX, cellY, b);
+    else  // an enlargement (INTER_LINEAR in OpenCV) or whole factors (its exact-mean path)
+        cv::resize(src, dst, dst.size(), 0, 0, cv::INTER_AREA);
 }
 
 }  // namespace mf::detect

@@ -34,4 +34,9 @@ struct AreaResizeBuffers {
 // (1 / scale whole) take OpenCV's other, exact-mean path: use cv::resize.
 void resizeArea(const cv::Mat& src, cv::Mat& dst, double scale, AreaResizeBuffers& buffers);
 
+// cv::resize(src, dst, dst.size(), 0, 0, cv::INTER_AREA) byte for byte (the document's eye search
+// resamples each candidate to its canonical width): by the same passes where OpenCV takes the area
+// table (both axes reduced, not both by whole factors), by cv::resize itself otherwise.
+void resizeAreaTo(const cv::Mat& src, cv::Mat& dst, AreaResizeBuffers& buffers);
+
 }  // namespace mf::detect

@@ -1,5 +1,6 @@
 #include "core/detect/eyes.h"
 
+#include "core/detect/area_resize.h"
 #include "core/detect/face_box.h"
 #include "core/detect/run_components.h"
 
@@ -78,6 +79,18 @@ struct Block {
     double area;
 };
 
+// A candidate's grey crop resampled to `size` (by `scale`): INTER_AREA when reduced (resizeAreaTo: its
+// bytes, faster), INTER_LINEAR when enlarged.
+cv::Mat resampled(const cv::Mat& grey, cv::Size size, double scale) {
+    cv::Mat face(size, CV_8U);
+    thread_local AreaResizeBuffers buffers;
+    if (scale < 1.0)
+        resizeAreaTo(grey, face, buffers);
+    else
+        cv::resize(grey, face, size, 0, 0, cv::INTER_LINEAR);
+    return face;
+}
+
 // Rule 1: the row where the horizontal projection of the valley image peaks (Figure 4.3).
 // The top rows (hairline, forehead rim) are skipped.
 int projectionPeakRow(const cv::Mat& valley, int firstRow, int endRow) {
@@ -92,14 +105,18 @@ int projectionPeakRow(const cv::Mat& valley, int firstRow, int endRow) {
 // Binarisation threshold (section 4.4.1 step 1): the valley value exceeded by the darkest
 // `fraction` of the skin region's upper part, and at least minValley.
 double valleyThreshold(const cv::Mat& valley, const cv::Mat& inside, double fraction, int minValley) {
-    std::vector<uchar> values;
-    for (int y = 0; y < valley.rows; ++y)
+    size_t histogram[256] = {}, count = 0;
+    for (int y = 0; y < valley.rows; ++y) {
+        const uchar *v = valley.ptr<uchar>(y), *in = inside.ptr<uchar>(y);
         for (int x = 0; x < valley.cols; ++x)
-            if (inside.at<uchar>(y, x)) values.push_back(valley.at<uchar>(y, x));
-    if (values.empty()) return 255.0;
-    const size_t k = std::min(values.size() - 1, static_cast<size_t>((1.0 - fraction) * values.size()));
-    std::nth_element(values.begin(), values.begin() + k, values.end());
-    return std::max<double>(minValley, values[k]);
+            if (in[x]) ++histogram[v[x]], ++count;
+    }
+    if (count == 0) return 255.0;
+    // The k-th smallest value (0-based), read off the histogram.
+    const size_t k = std::min(count - 1, static_cast<size_t>((1.0 - fraction) * count));
+    int value = 0;
+    for (size_t below = histogram[0]; below <= k; below += histogram[++value]) {}
+    return std::max<double>(minValley, value);
 }
 
 // Rules 1-3 on the labelled valley blocks.
@@ -130,8 +147,7 @@ std::optional<EyePair> findEyePair(const cv::Mat& grey, const cv::Mat& mask, con
     // Resample to the canonical width so the document's pixel radii fit every face size.
     const double scale = static_cast<double>(config.canonicalWidth) / grey.cols;
     const cv::Size size(config.canonicalWidth, std::max(4, static_cast<int>(std::lround(grey.rows * scale))));
-    cv::Mat face, region;
-    cv::resize(grey, face, size, 0, 0, scale < 1.0 ? cv::INTER_AREA : cv::INTER_LINEAR);
+    cv::Mat face = resampled(grey, size, scale), region;
     cv::resize(mask, region, size, 0, 0, cv::INTER_NEAREST);
     if (config.equalise) cv::equalizeHist(face, face);
 
@@ -194,8 +210,7 @@ std::vector<EyePair> findEyePairs(const cv::Mat& grey, const cv::Mat& mask, cons
         const cv::Size size(std::max(4, static_cast<int>(std::lround(grey.cols * scale))),
                             std::max(4, static_cast<int>(std::lround(grey.rows * scale))));
         if (size.area() > config.maxCanonicalPixels) break;
-        cv::Mat face, region;
-        cv::resize(grey, face, size, 0, 0, scale < 1.0 ? cv::INTER_AREA : cv::INTER_LINEAR);
+        cv::Mat face = resampled(grey, size, scale), region;
         cv::resize(mask, region, size, 0, 0, cv::INTER_NEAREST);
         if (config.equalise) cv::equalizeHist(face, face);
 

@@ -53,3 +53,27 @@ TEST_CASE("resizeArea gives cv::resize's INTER_AREA bytes for a colour photo red
         CHECK(cv::norm(ours, expected, cv::NORM_INF) == 0.0);
     }
 }
+
+TEST_CASE("resizeAreaTo gives cv::resize's INTER_AREA bytes for any target size", "[detect][resize]") {
+    cv::Mat image(320, 280, CV_8U);
+    cv::RNG rng(3);
+    rng.fill(image, cv::RNG::UNIFORM, 0, 256);
+    cv::GaussianBlur(image, image, {0, 0}, 0.7);
+    AreaResizeBuffers buffers;
+    int compared = 0;
+    // Candidate crops resampled to the document's canonical width 100: reductions by whole and broken
+    // factors, one axis reduced and the other enlarged, both enlarged.
+    for (const cv::Size crop : {cv::Size(260, 300), cv::Size(200, 150), cv::Size(173, 211), cv::Size(101, 77),
+                                cv::Size(100, 130), cv::Size(120, 40), cv::Size(60, 90), cv::Size(250, 201)})
+        for (const cv::Size target : {cv::Size(100, 115), cv::Size(100, 40), cv::Size(50, 75), cv::Size(100, 130),
+                                      cv::Size(87, 200), cv::Size(33, 19)}) {
+            const cv::Mat source = image(cv::Rect({3, 5}, crop));  // a view, as the candidates' crops are
+            cv::Mat expected, ours(target, CV_8U);
+            cv::resize(source, expected, target, 0, 0, cv::INTER_AREA);
+            resizeAreaTo(source, ours, buffers);
+            INFO("crop " << crop << " target " << target);
+            REQUIRE(cv::norm(ours, expected, cv::NORM_INF) == 0.0);
+            ++compared;
+        }
+    CHECK(compared == 48);
+}
