@@ -2,7 +2,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <bit>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -25,6 +27,62 @@ double rectSum(const cv::Mat& integral, cv::Point at, const cv::Rect& r) {
     return static_cast<double>(integral.at<T>(y1, x1)) - integral.at<T>(y0, x1) - integral.at<T>(y1, x0) +
            integral.at<T>(y0, x0);
 }
+
+// The stages' arithmetic on one window (acceptsWindow) or on a batch of windows side by side
+// (windowsAt), one lane each: EyeClassifier::stagesAccept runs the same float and double operations
+// in the same order on either, so a lane decides exactly as the single window does. (Vectors of
+// GCC's extension: plain SSE2 on x86-64, no target flags; no FMA contraction without FMA flags.)
+struct OneWindow {
+    using Ints = int;
+    using Floats = float;
+    using Doubles = double;
+    using Mask = bool;
+    static Ints load(const int* at) { return *at; }
+    static Floats toFloat(Ints v) { return static_cast<float>(v); }
+    static void addLeaf(Doubles& total, bool below, const float leaves[2]) { total += leaves[below]; }
+    // As !(total < threshold), OpenCV's rejection: a total of finite leaves is never NaN.
+    static Mask atLeast(const Doubles& total, float threshold) { return total >= threshold; }
+    static bool together(Mask alive) { return alive; }
+};
+
+constexpr int kBatch = 4;  // windows per batch: one SSE2 register of ints or floats
+
+struct WindowBatch {
+    typedef int Ints __attribute__((vector_size(kBatch * sizeof(int))));
+    typedef float Floats __attribute__((vector_size(kBatch * sizeof(float))));
+    typedef double Pair __attribute__((vector_size(2 * sizeof(double))));
+    // The lanes' totals as two SSE2 registers: GCC keeps a vector wider than the hardware's in
+    // memory, which put a store and a load on each stump's chain of additions.
+    struct Doubles {
+        Pair low{}, high{};
+    };
+    using Mask = Ints;  // -1 (true) or 0 per lane
+    static Ints load(const int* at) {
+        Ints v;
+        std::memcpy(&v, at, sizeof v);
+        return v;
+    }
+    static Floats toFloat(Ints v) { return __builtin_convertvector(v, Floats); }
+    static void addLeaf(Doubles& total, Mask below, const float leaves[2]) {
+        typedef double Quad __attribute__((vector_size(4 * sizeof(double))));
+        const Quad leaf = __builtin_convertvector(below ? leaves[1] : leaves[0], Quad);
+        total.low += __builtin_shufflevector(leaf, leaf, 0, 1);
+        total.high += __builtin_shufflevector(leaf, leaf, 2, 3);
+    }
+    static Mask atLeast(const Doubles& total, float threshold) {
+        const double t = threshold;
+        const auto low = total.low >= t, high = total.high >= t;
+        return Mask{static_cast<int>(low[0]), static_cast<int>(low[1]), static_cast<int>(high[0]),
+                    static_cast<int>(high[1])};
+    }
+    // Whether at least two windows are left: one alone is cheaper per stump on its own (OneWindow).
+    static bool together(Mask alive) {
+        int left = 0;
+        for (int i = 0; i < kBatch; ++i) left += alive[i] != 0;
+        return left >= 2;
+    }
+};
+static_assert(kBatch == 4, "WindowBatch::Doubles holds two pairs");
 
 }  // namespace
 
@@ -72,56 +130,116 @@ Result<EyeClassifier> EyeClassifier::load(const std::string& path) {
     return c;
 }
 
-void EyeClassifier::prepareOffsets(size_t stride) {
-    if (stride == offsetStride_ && offsets_.size() == stumps_.size()) return;
-    const int row = static_cast<int>(stride);
-    offsets_.resize(stumps_.size());
+const std::vector<EyeClassifier::StumpOffsets>& EyeClassifier::prepareOffsets(Offsets& table,
+                                                                              const Layout& layout) const {
+    if (table.layout == layout && table.stumps.size() == stumps_.size()) return table.stumps;
+    table.layout = layout;
+    table.stumps.resize(stumps_.size());
     for (size_t i = 0; i < stumps_.size(); ++i) {
         const Feature& f = features_[stumps_[i].feature];
-        offsets_[i].rects = 0;
-        offsets_[i].threshold = stumps_[i].threshold;
-        offsets_[i].leaves[0] = stumps_[i].above;
-        offsets_[i].leaves[1] = stumps_[i].below;
+        StumpOffsets& o = table.stumps[i];
+        o.rects = 0;
+        o.threshold = stumps_[i].threshold;
+        o.leaves[0] = stumps_[i].above;
+        o.leaves[1] = stumps_[i].below;
         for (int r = 0; r < 3; ++r) {
-            offsets_[i].weights[r] = f.weights[r];
-            if (offsets_[i].rects == r && f.weights[r] != 0.f) ++offsets_[i].rects;
+            o.weights[r] = f.weights[r];
+            if (o.rects == r && f.weights[r] != 0.f) ++o.rects;
             const cv::Rect& b = f.rects[r];
-            const int top = b.y * row, bottom = (b.y + b.height) * row;
-            offsets_[i].o[r][0] = bottom + b.x + b.width;
-            offsets_[i].o[r][1] = top + b.x + b.width;
-            offsets_[i].o[r][2] = bottom + b.x;
-            offsets_[i].o[r][3] = top + b.x;
+            o.o[r][0] = layout.at(b.x + b.width, b.y + b.height);
+            o.o[r][1] = layout.at(b.x + b.width, b.y);
+            o.o[r][2] = layout.at(b.x, b.y + b.height);
+            o.o[r][3] = layout.at(b.x, b.y);
         }
     }
-    offsetStride_ = stride;
+    return table.stumps;
+}
+
+float EyeClassifier::normalisation(double sum, double squares) const {
+    // OpenCV's HaarEvaluator: features are normalised by the grey-level spread of the window's inner
+    // rectangle, and a window too flat to hold an eye is rejected outright.
+    const double area = inner().area();
+    const double spread = area * squares - sum * sum;
+    if (spread <= 0.0 || area >= 0.1 * std::sqrt(spread)) return 0.f;
+    return static_cast<float>(1.0 / std::sqrt(spread));
+}
+
+template <class Lanes>
+typename Lanes::Mask EyeClassifier::stagesAccept(const std::vector<StumpOffsets>& offsets, const int* origin,
+                                                 typename Lanes::Floats norm, typename Lanes::Mask alive,
+                                                 size_t& stage) const {
+    // Sums in int are exact (a crop's integral stays far below 2^31), as the double sums they replace.
+    for (; stage < stages_.size() && Lanes::together(alive); ++stage) {
+        typename Lanes::Doubles total{};  // OpenCV's predictOrderedStump sums in double
+        for (int i = stages_[stage].first; i < stages_[stage].first + stages_[stage].count; ++i) {
+            const StumpOffsets& o = offsets[i];
+            typename Lanes::Floats value{};
+            for (int r = 0; r < o.rects; ++r) {
+                const int* k = o.o[r];
+                value += o.weights[r] * Lanes::toFloat(Lanes::load(origin + k[0]) - Lanes::load(origin + k[1]) -
+                                                       Lanes::load(origin + k[2]) + Lanes::load(origin + k[3]));
+            }
+            Lanes::addLeaf(total, value * norm < o.threshold, o.leaves);
+        }
+        alive = alive & Lanes::atLeast(total, stages_[stage].threshold);
+    }
+    return alive;
 }
 
 bool EyeClassifier::acceptsWindow(const cv::Mat& sums, const cv::Mat& squares, cv::Point at) {
-    // OpenCV's HaarEvaluator: features are normalised by the grey-level spread of the window's inner
-    // rectangle, and a window too flat to hold an eye is rejected outright.
-    const cv::Rect inner(1, 1, window_.width - 2, window_.height - 2);
-    const double area = inner.area();
-    const double sum = rectSum<int>(sums, at, inner), sq = rectSum<double>(squares, at, inner);
-    const double spread = area * sq - sum * sum;
-    if (spread <= 0.0 || area >= 0.1 * std::sqrt(spread)) return false;
-    const float norm = static_cast<float>(1.0 / std::sqrt(spread));
-    // Sums in int are exact (a crop's integral stays far below 2^31), as the double sums they replace.
-    prepareOffsets(sums.step1());
-    const int* origin = sums.ptr<int>(at.y) + at.x;
-    for (const Stage& stage : stages_) {
-        double total = 0.0;  // OpenCV's predictOrderedStump sums in double
-        for (int i = stage.first; i < stage.first + stage.count; ++i) {
-            const StumpOffsets& o = offsets_[i];
-            float value = 0.f;
-            for (int r = 0; r < o.rects; ++r) {
-                const int* k = o.o[r];
-                value += o.weights[r] * static_cast<float>(origin[k[0]] - origin[k[1]] - origin[k[2]] + origin[k[3]]);
-            }
-            total += o.leaves[value * norm < o.threshold];
-        }
-        if (total < stage.threshold) return false;
+    const float norm = normalisation(rectSum<int>(sums, at, inner()), rectSum<double>(squares, at, inner()));
+    if (norm == 0.f) return false;
+    const std::vector<StumpOffsets>& offsets = prepareOffsets(rowOffsets_, {sums.step1(), 0});
+    size_t stage = 0;
+    return stagesAccept<OneWindow>(offsets, sums.ptr<int>(at.y) + at.x, norm, true, stage);
+}
+
+unsigned EyeClassifier::batchAccepts(int x, int y, int lanes) {
+    const int* origin = columns_.data() + batchOffsets_.layout.at(x, y);  // window i's entry: origin + i
+    WindowBatch::Floats norm{};
+    WindowBatch::Mask alive{};  // the lanes past `lanes` stay off, whatever their sums hold
+    for (int i = 0; i < lanes; ++i) {
+        norm[i] = normalisation(batchOffsets_.layout.sum(origin + i, inner()),
+                                rectSum<double>(squares_, {x + 2 * i, y}, inner()));
+        alive[i] = norm[i] == 0.f ? 0 : -1;
     }
-    return true;
+    size_t stage = 0;
+    const WindowBatch::Mask left = stagesAccept<WindowBatch>(batchOffsets_.stumps, origin, norm, alive, stage);
+    unsigned bits = 0;
+    for (int i = 0; i < lanes; ++i) bits |= (left[i] != 0 ? 1u : 0u) << i;
+    if (stage < stages_.size() && bits != 0) {  // one window left (half the batches' stumps)
+        const int i = std::countr_zero(bits);
+        if (!stagesAccept<OneWindow>(batchOffsets_.stumps, origin + i, norm[i], true, stage)) bits = 0;
+    }
+    return bits;
+}
+
+void EyeClassifier::integrate() {
+    const int width = crop_.cols + 1, height = crop_.rows + 1;
+    const int odd = (width + 2 * kBatch - 1) / 2;  // past the even columns a batch's last window reads
+    const Layout layout{2 * static_cast<size_t>(odd), odd};
+    prepareOffsets(batchOffsets_, layout);
+    columns_.resize(layout.row * height);  // the padding is read by windows that are off only
+    std::fill_n(columns_.begin(), layout.row, 0);
+    squares_.create(height, width, CV_64F);
+    squares_.row(0).setTo(0.0);
+    for (int y = 1; y < height; ++y) {
+        const uchar* grey = crop_.ptr(y - 1);
+        const int* sumsAbove = columns_.data() + layout.at(0, y - 1);
+        int* sums = columns_.data() + layout.at(0, y);
+        const double* squaresAbove = squares_.ptr<double>(y - 1);
+        double* squares = squares_.ptr<double>(y);
+        int rowSum = 0;
+        long long rowSquares = 0;
+        sums[0] = 0;
+        squares[0] = 0.0;
+        for (int x = 1; x < width; ++x) {
+            rowSum += grey[x - 1];
+            rowSquares += grey[x - 1] * grey[x - 1];
+            sums[layout.at(x, 0)] = sumsAbove[layout.at(x, 0)] + rowSum;
+            squares[x] = squaresAbove[x] + static_cast<double>(rowSquares);
+        }
+    }
 }
 
 int EyeClassifier::windowsAt(const cv::Mat& grey, cv::Point2f eye, cv::Point2f along, double eyeDistance,
@@ -154,14 +272,22 @@ int EyeClassifier::windowsAt(const cv::Mat& grey, cv::Point2f eye, cv::Point2f a
         const cv::Matx23d toImage(e.x, n.x, eye.x - c.x * e.x - c.y * n.x, e.y, n.y, eye.y - c.x * e.y - c.y * n.y);
         cv::warpAffine(grey, crop_, cv::Mat(toImage), side, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
                        cv::BORDER_REPLICATE);
-        cv::integral(crop_, sums_, squares_, CV_32S, CV_64F);
+        integrate();
         int window = index;
-        for (int y = 0; y <= 2 * reach; y += 2)
-            for (int x = 0; x <= 2 * reach; x += 2) {
-                if (!centred(x, y) || window++ < count.evaluated) continue;
-                count.evaluated = window;
-                if (acceptsWindow(sums_, squares_, {x, y}) && ++count.accepted >= enough) return count.accepted;
+        for (int y = 0; y <= 2 * reach; y += 2) {
+            int first = 0, last = 2 * reach;  // the row's windows in the circle: one run
+            while (first <= last && !centred(first, y)) first += 2;
+            while (last >= first && !centred(last, y)) last -= 2;
+            for (int x = first; x <= last; x += 2 * kBatch) {
+                const int lanes = std::min(kBatch, (last - x) / 2 + 1);
+                const unsigned accepted = window + lanes > count.evaluated ? batchAccepts(x, y, lanes) : 0u;
+                for (int i = 0; i < lanes; ++i, ++window) {
+                    if (window < count.evaluated) continue;
+                    count.evaluated = window + 1;
+                    if ((accepted >> i & 1u) && ++count.accepted >= enough) return count.accepted;
+                }
             }
+        }
     }
     count.finished = true;
     return count.accepted;

@@ -4,9 +4,9 @@
 // on windows centred near each eye of a hypothesis, at the sizes its eye distance implies. The face
 // check's ratio cues measure brightness relations that nostrils, lids and clutter share with eyes;
 // a classifier trained on eye appearance is evidence of a different kind. It is an eye check, not
-// the face cascade. The cascade is evaluated here, window by window, with OpenCV's arithmetic
-// (cv::CascadeClassifier::detectMultiScale scans whole images: about 1 ms per eye crop, against
-// a few hundred windows needed).
+// the face cascade. The cascade is evaluated here, with OpenCV's arithmetic for each window, on four
+// neighbouring windows at a time in vector lanes (cv::CascadeClassifier::detectMultiScale scans whole
+// images: about 1 ms per eye crop, against a few hundred windows needed).
 
 #include "core/detect/config.h"
 #include "core/util/result.h"
@@ -64,9 +64,23 @@ private:
         int first, count;
         float threshold;
     };
-    // A stump's feature as offsets of its rectangles' corners into a CV_32S integral image of one
-    // row stride (the sum of rectangle r is at[o[r][0]] - at[o[r][1]] - at[o[r][2]] + at[o[r][3]]),
-    // with its weights, next to each other for the cache.
+    // Where entry (x, y) of an integral image lies: y * row + x, or (windowsAt's crops) with each
+    // row's even columns first and its odd columns from `odd` on, so that the windows at x, x + 2,
+    // x + 4, ... (x even) find each corner in consecutive ints, one vector load for them all.
+    struct Layout {
+        size_t row = 0;  // ints per row
+        int odd = 0;     // 0: the columns in order
+        int at(int x, int y) const { return y * static_cast<int>(row) + (odd == 0 ? x : x / 2 + x % 2 * odd); }
+        // The sum of rectangle r of the window whose top-left entry is `window`.
+        int sum(const int* window, const cv::Rect& r) const {
+            return window[at(r.x + r.width, r.y + r.height)] - window[at(r.x + r.width, r.y)] -
+                   window[at(r.x, r.y + r.height)] + window[at(r.x, r.y)];
+        }
+        bool operator==(const Layout&) const = default;
+    };
+    // A stump's feature as offsets of its rectangles' corners from a window's top-left entry of an
+    // integral image of one layout (the sum of rectangle r is at[o[r][0]] - at[o[r][1]] -
+    // at[o[r][2]] + at[o[r][3]]), with its weights, next to each other for the cache.
     struct StumpOffsets {
         int o[3][4];
         float weights[3];
@@ -77,15 +91,39 @@ private:
         // the cascade's time (eighth round).
         float leaves[2];
     };
-    void prepareOffsets(size_t stride);
+    struct Offsets {
+        Layout layout;
+        std::vector<StumpOffsets> stumps;
+    };
+    // The stumps' offsets in `table`, prepared again when its layout is not this one.
+    const std::vector<StumpOffsets>& prepareOffsets(Offsets& table, const Layout& layout) const;
+    // The window's inner rectangle, over which its grey levels are normalised.
+    cv::Rect inner() const { return {1, 1, window_.width - 2, window_.height - 2}; }
+    // The factor that normalises a window's features, given the sums of its inner rectangle's grey
+    // levels and their squares, or 0 for a window rejected outright.
+    float normalisation(double sum, double squares) const;
+    // Which of the windows pass the stages from `stage` on, for one window or a batch (Lanes), given
+    // their top-left entry in an integral image of the offsets' layout. It stops early when
+    // Lanes::together says so; `stage` is left at the first stage not run.
+    template <class Lanes>
+    typename Lanes::Mask stagesAccept(const std::vector<StumpOffsets>& offsets, const int* origin,
+                                      typename Lanes::Floats norm, typename Lanes::Mask alive, size_t& stage) const;
+    // The windows at x, x + 2, ... (lanes of them, at most a batch) on row y of the current crop
+    // that the cascade accepts, as bits (window i: bit i).
+    unsigned batchAccepts(int x, int y, int lanes);
+    // The current crop's integral images, as cv::integral's (exact sums, the same numbers): the
+    // sums in columns_ in a layout of split columns (batchOffsets_'s), with room past each row's even
+    // and odd columns for the loads of a batch's last windows, the squares in squares_.
+    void integrate();
 
     cv::Size window_;
     std::vector<Feature> features_;
     std::vector<Stump> stumps_;
     std::vector<Stage> stages_;
-    std::vector<StumpOffsets> offsets_;  // per stump, for integral rows of offsetStride_ ints
-    size_t offsetStride_ = 0;
-    cv::Mat crop_, sums_, squares_;  // reused between calls (DESIGN.md convention 3)
+    Offsets rowOffsets_, batchOffsets_;  // for acceptsWindow's integral images and windowsAt's crops
+    // Reused between calls (DESIGN.md convention 3): the current crop and its integral images.
+    cv::Mat crop_, squares_;
+    std::vector<int> columns_;
 };
 
 // The classifier for config.cascadePath, loaded once per thread (windowsAt reuses buffers); an

@@ -5,6 +5,7 @@
 #include <opencv2/objdetect.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 
 using namespace mf::detect;
@@ -94,4 +95,61 @@ TEST_CASE("EyeClassifier's count goes on where it stopped, as a fresh count woul
             CHECK(count.finished);
         }
     CHECK(resumedSome > 0);
+}
+
+namespace {
+
+// windowsAt's count done window by window with acceptsWindow on OpenCV's integral images of the same
+// crops (the reference for its batches): the same sizes, crops, grid and order.
+int countWindowByWindow(EyeClassifier& classifier, const cv::Mat& grey, cv::Point2f eye, cv::Point2f along,
+                        double eyeDistance, const EyeCheckConfig& config) {
+    const cv::Size window = classifier.windowSize();
+    const int reach = static_cast<int>(std::floor(config.centreTolerance * window.width));
+    const cv::Size side(window.width + 2 * reach, window.height + 2 * reach);
+    int accepted = 0;
+    for (double size = config.windowMin; size <= config.windowMax + 1e-9; size *= std::max(1.05, config.scaleFactor)) {
+        const double pixel = size * eyeDistance / window.width;
+        const cv::Point2d e = cv::Point2d(along) * pixel, n(-e.y, e.x), c(0.5 * side.width, 0.5 * side.height);
+        const cv::Matx23d toImage(e.x, n.x, eye.x - c.x * e.x - c.y * n.x, e.y, n.y, eye.y - c.x * e.y - c.y * n.y);
+        cv::Mat crop, sums, squares;
+        cv::warpAffine(grey, crop, cv::Mat(toImage), side, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                       cv::BORDER_REPLICATE);
+        cv::integral(crop, sums, squares, CV_32S, CV_64F);
+        for (int y = 0; y <= 2 * reach; y += 2)
+            for (int x = 0; x <= 2 * reach; x += 2)
+                if ((x - reach) * (x - reach) + (y - reach) * (y - reach) <= reach * reach &&
+                    classifier.acceptsWindow(sums, squares, {x, y}))
+                    ++accepted;
+    }
+    return accepted;
+}
+
+}  // namespace
+
+TEST_CASE("EyeClassifier's batched windows count as window-by-window evaluation does", "[detect][eyeclassifier]") {
+    auto classifier = EyeClassifier::load();
+    REQUIRE(classifier.ok());
+    const cv::Mat image = texture();
+    EyeCheckConfig odd;  // an odd reach: rows of the circle that are not symmetric on the grid
+    odd.centreTolerance = 0.45;
+    int accepting = 0;
+    for (const EyeCheckConfig& config : {EyeCheckConfig{}, odd})
+        for (const cv::Point2f along : {cv::Point2f(1, 0), cv::Point2f(0.8f, 0.6f), cv::Point2f(0.6f, -0.8f)})
+            for (double distance : {30.0, 41.0, 55.0})
+                for (float y = 35; y < 130; y += 15)
+                    for (float x = 35; x < 170; x += 15) {
+                        const cv::Point2f eye(x, y);
+                        const int all = countWindowByWindow(*classifier, image, eye, along, distance, config);
+                        REQUIRE(classifier->windowsAt(image, eye, along, distance, config) == all);
+                        accepting += all > 0;
+                        EyeClassifier::WindowCount count;
+                        for (int enough : {1, 2, 3, 5, 8, 1 << 30}) {
+                            const int expected = std::min(all, enough);  // the count stops at enough
+                            CHECK(classifier->windowsAt(image, eye, along, distance, config, enough) == expected);
+                            CHECK(classifier->windowsAt(image, eye, along, distance, config, enough, count) ==
+                                  expected);
+                        }
+                        CHECK(count.finished);
+                    }
+    CHECK(accepting > 20);
 }
