@@ -70,16 +70,14 @@ void addBlocks(LevelImages& images, cv::Rect work, const DetectorConfig& config,
     if (debug) (*debug)(work) |= closed;
     // Rule 2's area bounds are checked on a block's box (a block is no more pixels than its box) and on
     // its pixels as they are found (blockComponents); holes stay out of a block, a block lying in another's
-    // hole (rare) also counts for the outer one. Scanned within the box of the blocks' pixels only.
-    const cv::Rect occupied = cv::boundingRect(closed) + work.tl();
-    if (occupied.empty()) return;
+    // hole (rare) also counts for the outer one.
     const double faceArea = width * width;
     thread_local std::vector<BlockComponent> components;
-    blockComponents(images.blocks(occupied), scan.minBlockArea * faceArea, scan.maxBlockArea * faceArea, components);
+    blockComponents(closed, scan.minBlockArea * faceArea, scan.maxBlockArea * faceArea, components);
     const size_t known = blocks.size();
     for (const BlockComponent& component : components) {
         const cv::Moments& m = component.moments;
-        const cv::Rect b = component.box + occupied.tl();
+        const cv::Rect b = component.box + work.tl();
         const double size = m.m00;
         if (size < scan.minBlockArea * faceArea || size > scan.maxBlockArea * faceArea) continue;  // rule 2
         if (eccentricity(m) > config.eyes.maxEccentricity) continue;                               // rule 3

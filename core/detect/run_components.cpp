@@ -1,5 +1,7 @@
 #include "core/detect/run_components.h"
 
+#include <opencv2/core/hal/intrin.hpp>
+
 #include <algorithm>
 #include <bit>
 #include <cstring>
@@ -10,20 +12,41 @@
 namespace mf::detect {
 namespace {
 
-// The first x in [x, end) where `row` is set (want == true) or unset (want == false), else end. Eight
-// bytes at a time: the first non-zero byte of a little-endian word holds its lowest set bit, and the
-// first zero byte its lowest bit of (v - 0x01..01) & ~v & 0x80..80 (a borrow only runs upwards).
-int nextWhere(const uchar* row, int x, int end, bool want) {
-    if constexpr (std::endian::native == std::endian::little) {
-        for (; x + 8 <= end; x += 8) {
-            std::uint64_t v;
-            std::memcpy(&v, row + x, 8);
-            const std::uint64_t hits = want ? v : (v - 0x0101010101010101u) & ~v & 0x8080808080808080u;
-            if (hits) return x + std::countr_zero(hits) / 8;
+// Bit i: whether pixel x + i of the row is set (non-zero), for the 64 pixels from x (those from `end`
+// on count as unset); 16 pixels per vector comparison.
+std::uint64_t setBits(const uchar* row, int x, int end) {
+    alignas(16) uchar tail[64] = {};
+    const uchar* p = row + x;
+    if (end - x < 64) p = static_cast<const uchar*>(std::memcpy(tail, p, static_cast<size_t>(end - x)));
+    const cv::v_uint8x16 zero = cv::v_setzero_u8();
+    std::uint64_t bits = 0;
+    for (int i = 0; i < 4; ++i)
+        bits |= static_cast<std::uint64_t>(static_cast<std::uint16_t>(cv::v_signmask(cv::v_load(p + 16 * i) != zero)))
+                << (16 * i);
+    return bits;
+}
+
+// The runs of pixels of one row that are set (ofSet) or unset, appended to `runs`: 64 pixels at a time,
+// each run's start and end found as the lowest set bit of the word or of its complement.
+void rowRuns(const uchar* row, int y, int width, bool ofSet, std::vector<PixelRun>& runs) {
+    int start = -1;  // of the run still open, or -1
+    for (int x = 0; x < width; x += 64) {
+        const int valid = std::min(64, width - x);
+        const std::uint64_t inside = valid == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << valid) - 1;
+        const std::uint64_t bits = ofSet ? setBits(row, x, width) : ~setBits(row, x, width) & inside;
+        for (int from = 0; from < 64;) {
+            const std::uint64_t wanted = (start < 0 ? bits : ~bits) & (~std::uint64_t{0} << from);
+            if (wanted == 0) break;
+            from = std::countr_zero(wanted);
+            if (start < 0) {
+                start = x + from;
+            } else {
+                runs.push_back({y, start, x + from - 1});
+                start = -1;
+            }
         }
     }
-    while (x < end && (row[x] != 0) != want) ++x;
-    return x;
+    if (start >= 0) runs.push_back({y, start, width - 1});
 }
 
 std::int64_t squaresUpTo(std::int64_t k) { return k * (k + 1) * (2 * k + 1) / 6; }  // 0^2 + ... + k^2
@@ -54,12 +77,7 @@ void RunComponents::find(const cv::Mat& binary, int connectivity, bool ofSet) {
     runs_.clear();
     rowStart_.assign(1, 0);
     for (int y = 0; y < binary.rows; ++y) {
-        const uchar* row = binary.ptr<uchar>(y);
-        for (int x = nextWhere(row, 0, binary.cols, ofSet); x < binary.cols;) {
-            const int end = nextWhere(row, x, binary.cols, !ofSet);
-            runs_.push_back({y, x, end - 1});
-            x = nextWhere(row, end, binary.cols, ofSet);
-        }
+        rowRuns(binary.ptr<uchar>(y), y, binary.cols, ofSet, runs_);
         rowStart_.push_back(static_cast<int>(runs_.size()));
     }
 
