@@ -180,6 +180,15 @@ struct EyeCheckConfig {
     // A pair using a block of the strict binarisation (ScanConfig::strictRelativeValley) must pass the
     // face check and have at least strictWindows accepted windows at each eye (eighth round).
     int strictWindows = 1;
+    // Off skin (tenth round): a pair whose cheeks or nose bridge are too little skin for the face check
+    // (ScanConfig::minCheekSkin, minBridgeSkin: a face half in coloured light, a colour cast, a skin tone
+    // outside Table 4.1) is accepted when it passes the contrasts with offSkinSlack (negative: stricter
+    // than the face check) and each eye has at least offSkinWindows accepted windows, with at least
+    // offSkinFloor of its cheeks and of its bridge skin (0 windows = off). On a second photo set (README):
+    // +2.9 hits per pyramid phase, 0.7 fewer false positives; faces-dev's detections unchanged.
+    int offSkinWindows = 8;
+    double offSkinFloor = 0.1;
+    double offSkinSlack = -0.1;
     // Support (sixth round; ranking.h): each accepted pair's accepted windows at its weaker eye,
     // counted up to supportWindows (0 = not measured). Of overlapping faces the better-supported one
     // wins before the better-scoring one, and a face inside a larger one is kept when it has the more

@@ -226,9 +226,30 @@ bool acceptStrictPair(Face& face, const cv::Mat& grey, const EyeCheckConfig& che
     return true;
 }
 
+// Whether the scan uses the off-skin route (EyeCheckConfig::offSkinWindows).
+bool offSkinRoute(const DetectorConfig& config, const EyeClassifier* classifier) {
+    return classifier && config.eyeCheck.offSkinWindows > 0;
+}
+
+// A pair with too little skin for the face check (EyeCheckConfig::offSkinWindows): the contrasts, some
+// skin, and each eye confirmed by offSkinWindows windows; its support measured as any accepted pair's.
+bool acceptOffSkin(const FaceEvidence& e, Face& face, const cv::Mat& grey, const DetectorConfig& config,
+                   EyeClassifier& classifier) {
+    const EyeCheckConfig& check = config.eyeCheck;
+    if (check.offSkinWindows <= 0 || std::min(e.cheekSkin, e.bridgeSkin) < check.offSkinFloor ||
+        !hasFaceContrasts(e, config.scan, check.offSkinSlack))
+        return false;
+    const int enough = std::max(check.offSkinWindows, check.supportWindows);
+    EyeWindows windows(face, grey, check, classifier);
+    if (windows.left(enough) < check.offSkinWindows || windows.right(enough) < check.offSkinWindows) return false;
+    if (check.supportWindows > 0) face.eyeSupport = std::min(windows.support(enough), check.supportWindows);
+    return true;
+}
+
 // The face check, and with a classifier the learned eye check (EyeCheckConfig): a veto on the pairs
 // the face check accepts (one eye confirmed suffices), and a second route for pairs that miss its
-// contrasts narrowly (both eyes confirmed). A `strict` pair (one of its blocks is the strict
+// contrasts narrowly (both eyes confirmed), and a third for pairs with too little skin (acceptOffSkin).
+// A `strict` pair (one of its blocks is the strict
 // binarisation's; `strictLeft`: the left one) must pass the face check with both eyes confirmed.
 // `face` is in grey's pixels. The second eye is only classified when the first does not decide, or for
 // the support of an accepted pair (EyeCheckConfig::supportWindows: windows at the weaker eye), which is
@@ -237,7 +258,8 @@ bool acceptPair(const FaceEvidence& e, Face& face, const cv::Mat& grey, const De
                 EyeClassifier* classifier, bool strict, bool strictLeft) {
     const ScanConfig& scan = config.scan;
     const EyeCheckConfig& check = config.eyeCheck;
-    if (!fitsSkin(e, scan) || e.correlation <= scan.minCorrelation) return false;
+    if (!e.inside || e.correlation <= scan.minCorrelation) return false;
+    if (!fitsSkin(e, scan)) return classifier && acceptOffSkin(e, face, grey, config, *classifier);
     const bool contrasts = hasFaceContrasts(e, scan);
     if (!classifier) return contrasts;
     if (strict) return contrasts && acceptStrictPair(face, grey, check, *classifier, strictLeft);
@@ -269,6 +291,11 @@ std::vector<Face> scanFaces(const cv::Mat& grey, const cv::Mat& skin, const Dete
     // Kept between calls (per thread): the next photo of a similar size reuses the touched pages.
     thread_local LevelImages images;
     const bool strict = eyeClassifier && scan.strictRelativeValley > 0.0 && config.eyeCheck.strictWindows > 0;
+    // The least skin with which a pair can be accepted: pairs with less are not measured further (with
+    // debug output, every pair is).
+    const double skinFloor = debug ? 0.0
+                             : offSkinRoute(config, eyeClassifier) ? config.eyeCheck.offSkinFloor
+                                                                    : std::min(scan.minCheekSkin, scan.minBridgeSkin);
     for (double faceWidth = std::max(4.0, scan.minFaceWidth); faceWidth <= largest; faceWidth *= step) {
         const double scale = width / faceWidth;
         // The size cv::resize computes for these factors, so that it writes into the views.
@@ -293,8 +320,7 @@ std::vector<Face> scanFaces(const cv::Mat& grey, const cv::Mat& skin, const Dete
                 const double distance = std::hypot(d.x, d.y);
                 if (distance < minDistance || distance > maxDistance) continue;  // rule 4
                 if (std::abs(d.y) > maxTilt * d.x) continue;
-                // Without debug output, a pair off skin is not measured further (acceptPair rejects it).
-                const FaceEvidence evidence = measureFace(g, s, a.centre, b.centre, scan, eyes, config.box, !debug);
+                const FaceEvidence evidence = measureFace(g, s, a.centre, b.centre, scan, eyes, config.box, skinFloor);
                 const float back = static_cast<float>(1.0 / scale);
                 Face face = faceFromEyes(a.centre * back, b.centre * back, config.box, faceScore(evidence));
                 if (debug) debug->tested.push_back(face), debug->evidence.push_back(evidence);

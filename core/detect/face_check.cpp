@@ -94,7 +94,7 @@ double warpedMean(const cv::Mat& image, const cv::Matx23d& m, cv::Size size, cv:
 }
 
 FaceEvidence measureFace(const cv::Mat& grey, const cv::Mat& skin, cv::Point2f leftEye, cv::Point2f rightEye,
-                         const ScanConfig& scan, const EyeConfig& eyes, const FaceBoxConfig& box, bool skinFirst) {
+                         const ScanConfig& scan, const EyeConfig& eyes, const FaceBoxConfig& box, double skinFloor) {
     FaceEvidence e;
     const cv::Size size = normalisedFaceSize(scan, box);
     const cv::Matx23d toImage = normalisedFaceToImage(leftEye, rightEye, scan, box);
@@ -116,7 +116,7 @@ FaceEvidence measureFace(const cv::Mat& grey, const cv::Mat& skin, cv::Point2f l
     const cv::Rect cheeks(cvRound(l.x), cvRound(l.y + 0.35 * d), cvRound(d), cvRound(0.95 * d));
     e.cheekSkin = warpedMean(skin, toImage, size, cheeks) / 255.0;
     e.bridgeSkin = warpedMean(skin, toImage, size, centred({0.5f * (l.x + r.x), l.y}, 0.4 * d, 0.4 * d)) / 255.0;
-    if (skinFirst && !fitsSkin(e, scan)) return e;
+    if (std::min(e.cheekSkin, e.bridgeSkin) < skinFloor) return e;
 
     cv::Mat face;
     cv::warpAffine(grey, face, cv::Mat(toImage), size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);

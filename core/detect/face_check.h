@@ -33,11 +33,12 @@ cv::Point2f normalisedEye(bool right, const ScanConfig& scan, const FaceBoxConfi
 // `size`), the same value, without warping the rest.
 double warpedMean(const cv::Mat& image, const cv::Matx23d& toImage, cv::Size size, cv::Rect rect);
 
-// The evidence for the pair. With skinFirst, the grey measurements (the costlier half) are left at
-// their defaults when the skin part fails (fitsSkin), since such a pair is rejected whatever they are.
+// The evidence for the pair. The grey measurements (the costlier half) are left at their defaults when
+// the cheeks' or the bridge's skin fraction is below skinFloor (0: always measured): the caller passes
+// the least skin with which a pair can still be accepted.
 FaceEvidence measureFace(const cv::Mat& grey, const cv::Mat& skin, cv::Point2f leftEye, cv::Point2f rightEye,
                          const ScanConfig& scan, const EyeConfig& eyes, const FaceBoxConfig& box,
-                         bool skinFirst = false);
+                         double skinFloor = 0.0);
 
 // The skin part of the face check: the eye-and-cheek area lies in the image, nose, cheeks and
 // bridge are skin.

@@ -2,9 +2,14 @@
 
 #include "core/detect/eyes.h"
 #include "synthetic_face.h"
+#include "tests/support/scratch_dir.h"
 
 #include <catch2/catch.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <string>
 
 using namespace mf::detect;
 
@@ -162,4 +167,59 @@ TEST_CASE("scanFaces measures the eye support of accepted pairs when it has the 
         CHECK(f.eyeSupport >= 0);
         CHECK(f.eyeSupport <= config.eyeCheck.supportWindows);
     }
+}
+
+namespace {
+
+// A stump cascade in OpenCV's format that accepts every window that is not flat: one stage, one
+// stump whose leaves both exceed the stage threshold.
+void writeAcceptingCascade(const std::string& path) {
+    std::ofstream(path) << R"(<?xml version="1.0"?>
+<opencv_storage><cascade>
+  <stageType>BOOST</stageType><featureType>HAAR</featureType><height>20</height><width>20</width>
+  <stages><_><maxWeakCount>1</maxWeakCount><stageThreshold>0.</stageThreshold><weakClassifiers>
+    <_><internalNodes>0 -1 0 0.</internalNodes><leafValues>1. 1.</leafValues></_></weakClassifiers></_></stages>
+  <features><_><rects><_>0 0 20 20 -1.</_><_>0 0 10 20 2.</_></rects><tilted>0</tilted></_></features>
+</cascade></opencv_storage>
+)";
+}
+
+}  // namespace
+
+TEST_CASE("scanFaces: a face with too little skin for the face check needs both eyes confirmed and some skin",
+          "[detect][scan]") {
+    const test::SyntheticFace face = test::makeSyntheticFace();
+    cv::Mat grey, skin(face.image.size(), CV_8U, cv::Scalar(0));
+    cv::ellipse(skin, {150, 160}, {60, 80}, 0, 0, 360, 255, cv::FILLED);
+    cv::cvtColor(face.image, grey, cv::COLOR_BGR2GRAY);
+    // Every third column of the face is skin: a third of its cheeks and bridge, short of the face check's 0.6.
+    cv::Mat sparse = cv::Mat::zeros(skin.size(), CV_8U);
+    for (int x = 0; x < skin.cols; x += 3) skin.col(x).copyTo(sparse.col(x));
+
+    const mf::test::ScratchDir dir("mimicface-detect-scan");
+    DetectorConfig config;
+    config.eyeCheck.cascadePath = dir.file("accepting.xml");
+    writeAcceptingCascade(config.eyeCheck.cascadePath);
+    const auto accepting = threadEyeClassifier(config.eyeCheck);
+    REQUIRE(accepting.ok());
+    REQUIRE_FALSE(scanFaces(grey, skin, config, nullptr, *accepting).empty());  // the face check's route
+
+    const std::vector<Face> offSkin = scanFaces(grey, sparse, config, nullptr, *accepting);
+    REQUIRE_FALSE(offSkin.empty());
+    const auto onEyes = [&](const Face& f) {
+        return cv::norm(f.leftEye - face.leftEye) < 3.0 && cv::norm(f.rightEye - face.rightEye) < 3.0;
+    };
+    CHECK(std::any_of(offSkin.begin(), offSkin.end(), onEyes));
+    for (const Face& f : offSkin) CHECK(f.eyeSupport == config.eyeCheck.supportWindows);
+
+    DetectorConfig noRoute = config;
+    noRoute.eyeCheck.offSkinWindows = 0;
+    CHECK(scanFaces(grey, sparse, noRoute, nullptr, *accepting).empty());
+    DetectorConfig floor = config;
+    floor.eyeCheck.offSkinFloor = 0.5;  // more skin than the sparse mask has
+    CHECK(scanFaces(grey, sparse, floor, nullptr, *accepting).empty());
+    // Haar's eye cascade does not take the drawn blobs for eyes: no window, no face.
+    const auto haar = threadEyeClassifier(EyeCheckConfig{});
+    REQUIRE(haar.ok());
+    CHECK(scanFaces(grey, sparse, DetectorConfig{}, nullptr, *haar).empty());
 }

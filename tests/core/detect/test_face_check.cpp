@@ -82,7 +82,7 @@ TEST_CASE("measureFace: an eye is its darkest iris-sized spot, so a bright lens 
     CHECK(mean.eyeCheekRatio > 0.9);
 }
 
-TEST_CASE("measureFace with skinFirst: the same evidence on skin, only the skin part off it", "[detect][facecheck]") {
+TEST_CASE("measureFace with a skin floor: the same evidence on skin, only the skin part below it", "[detect][facecheck]") {
     const test::SyntheticFace face = test::makeSyntheticFace();
     const auto [grey, skin] = greyAndSkin(face);
     const ScanConfig scan;
@@ -94,13 +94,20 @@ TEST_CASE("measureFace with skinFirst: the same evidence on skin, only the skin 
                a.eyeCheekRatio == b.eyeCheekRatio && a.mouthRatio == b.mouthRatio;
     };
     const FaceEvidence full = measureFace(grey, skin, face.leftEye, face.rightEye, scan, eyes, box);
-    CHECK(same(measureFace(grey, skin, face.leftEye, face.rightEye, scan, eyes, box, true), full));
-    // Without skin the pair fails fitsSkin: the grey measurements keep their defaults.
+    CHECK(same(measureFace(grey, skin, face.leftEye, face.rightEye, scan, eyes, box, 0.6), full));
+    // Without skin the pair is below any floor: the grey measurements keep their defaults.
     const cv::Mat noSkin = cv::Mat::zeros(skin.size(), CV_8U);
-    const FaceEvidence offSkin = measureFace(grey, noSkin, face.leftEye, face.rightEye, scan, eyes, box, true);
+    const FaceEvidence offSkin = measureFace(grey, noSkin, face.leftEye, face.rightEye, scan, eyes, box, 0.1);
     CHECK_FALSE(fitsSkin(offSkin, scan));
     CHECK(same(offSkin, FaceEvidence{.cheekSkin = 0.0, .bridgeSkin = 0.0, .inside = true}));
     CHECK(measureFace(grey, noSkin, face.leftEye, face.rightEye, scan, eyes, box).correlation > 0.9);
+    // Half the skin: below the face check's 0.6, above a floor of 0.1, so it is measured in full.
+    cv::Mat halfSkin = skin.clone();
+    for (int x = 0; x < halfSkin.cols; x += 2) halfSkin.col(x).setTo(0);
+    const FaceEvidence half = measureFace(grey, halfSkin, face.leftEye, face.rightEye, scan, eyes, box, 0.1);
+    CHECK_FALSE(fitsSkin(half, scan));
+    CHECK(half.cheekSkin > 0.3);
+    CHECK(half.correlation == full.correlation);
 }
 
 TEST_CASE("warpedMean equals the mean of the nearest-neighbour warp over the rectangle", "[detect][facecheck]") {
