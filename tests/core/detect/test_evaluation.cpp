@@ -1,9 +1,10 @@
 #include "core/detect/evaluation.h"
 
+#include "tests/support/scratch_dir.h"
+
 #include <catch2/catch.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -14,10 +15,8 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path writeSet(const std::string& csv) {
-    const fs::path dir =
-        fs::temp_directory_path() / ("mimicface_detect_eval_tests_" +
-                                     std::to_string(::getpid()));  // one per test process: ctest runs them in parallel
-    fs::create_directories(dir);
+    static const mf::test::ScratchDir scratch("mimicface-detect-eval-tests");  // removed when the test process ends
+    const fs::path& dir = scratch.path();
     cv::imwrite((dir / "a.png").string(), cv::Mat(50, 50, CV_8UC3, cv::Scalar(1, 2, 3)));
     cv::imwrite((dir / "b.png").string(), cv::Mat(50, 50, CV_8UC3, cv::Scalar(1, 2, 3)));
     std::ofstream(dir / "set.csv") << csv;

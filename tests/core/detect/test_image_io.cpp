@@ -1,9 +1,10 @@
 #include "core/detect/image_io.h"
 
+#include "tests/support/scratch_dir.h"
+
 #include <catch2/catch.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -14,11 +15,8 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratch(const std::string& name) {
-    const fs::path dir =
-        fs::temp_directory_path() /
-        ("mimicface_detect_tests_" + std::to_string(::getpid()));  // one per test process: ctest runs them in parallel
-    fs::create_directories(dir);
-    return dir / name;
+    static const mf::test::ScratchDir dir("mimicface-detect-tests");  // removed when the test process ends
+    return dir.path() / name;
 }
 
 void writeBytes(const fs::path& path, const std::string& bytes) {

@@ -4,12 +4,11 @@
 
 #include "core/edit/face_document.h"
 #include "core/io/atomic_file.h"
+#include "tests/support/scratch_dir.h"
 
 #include <catch2/catch.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include <unistd.h>
-#include <atomic>
 #include <filesystem>
 #include <string>
 
@@ -18,28 +17,6 @@ namespace mf::test {
 inline const std::string kAssetsDir = MIMICFACE_ASSETS_DIR;
 inline const std::string kGenericZsm = kAssetsDir + "/generic_face.zsm";
 inline const std::string kGenericZcm = kAssetsDir + "/generic_face.zcm";
-
-// A fresh, empty directory under the system temporary directory, removed when it goes out of scope.
-class ScratchDir {
-public:
-    ScratchDir() {
-        static std::atomic<int> counter{0};
-        path_ = std::filesystem::temp_directory_path() /
-                ("mimicface-edit-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-        std::filesystem::remove_all(path_);
-        std::filesystem::create_directories(path_);
-    }
-    ~ScratchDir() {
-        std::error_code ec;
-        std::filesystem::remove_all(path_, ec);
-    }
-    ScratchDir(const ScratchDir&) = delete;
-    ScratchDir& operator=(const ScratchDir&) = delete;
-    std::string file(const std::string& name) const { return (path_ / name).string(); }
-
-private:
-    std::filesystem::path path_;
-};
 
 inline std::string readFile(const std::string& path) {
     Result<std::string> text = readTextFile(path);

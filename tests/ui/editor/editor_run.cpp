@@ -1,5 +1,7 @@
 #include "tests/ui/editor/editor_run.h"
 
+#include "tests/support/scratch_dir.h"
+
 #include <unistd.h>
 
 #include <array>
@@ -10,7 +12,8 @@ namespace mf::test {
 
 std::filesystem::path editorScratch(const std::string& name) {
     namespace fs = std::filesystem;
-    const fs::path dir = fs::temp_directory_path() / ("mimicface-editor-" + std::to_string(getpid())) / name;
+    static const ScratchDir scratch("mimicface-editor");  // removed when the test process ends
+    const fs::path dir = scratch.path() / name;
     fs::remove_all(dir);
     fs::create_directories(dir);
     fs::copy_file(std::string(MIMICFACE_ASSETS_DIR) + "/generic_face.zsm", dir / "face.zsm");
