@@ -25,6 +25,9 @@ add_executable(detect_tests
   test_dev_set.cpp
 )
 target_link_libraries(detect_tests PRIVATE mimicface_detect Catch2::Catch2WithMain)
-target_compile_definitions(detect_tests PRIVATE MIMICFACE_FACES_DEV_DIR="${MIMICFACE_FACES_DEV_DIR}")
+set(MIMICFACE_FACES_EXTRA_DIR "${PROJECT_BINARY_DIR}/faces-extra" CACHE PATH
+    "faces-extra photo set (scripts/fetch-faces-extra) for the second evaluation test; skipped when absent")
+target_compile_definitions(detect_tests PRIVATE MIMICFACE_FACES_DEV_DIR="${MIMICFACE_FACES_DEV_DIR}"
+                                                MIMICFACE_FACES_EXTRA_DIR="${MIMICFACE_FACES_EXTRA_DIR}")
 # The dev-set test exits with 77 when the photos are absent; ctest then reports it as skipped.
 catch_discover_tests(detect_tests TEST_PREFIX "detect: " PROPERTIES SKIP_RETURN_CODE 77)

@@ -1,5 +1,6 @@
-// The faces-dev evaluation (issue 6): the chapter-4 detector and the Haar baseline on the same
-// photos. Floors sit slightly below the measured figures so that a regression fails.
+// The photo-set evaluations (issue 6): the chapter-4 detector and the Haar baseline on the same photos,
+// faces-dev (../shared) and faces-extra (scripts/fetch-faces-extra). Floors sit slightly below the
+// measured figures so that a regression fails.
 
 #include "core/detect/detector.h"
 #include "core/detect/evaluation.h"
@@ -13,10 +14,18 @@
 
 using namespace mf::detect;
 
-TEST_CASE("faces-dev: detection figures against the Haar baseline", "[detect][devset]") {
-    const std::filesystem::path csv = std::filesystem::path(MIMICFACE_FACES_DEV_DIR) / "annotations.csv";
+namespace {
+
+struct SetFigures {
+    EvalSummary ours, haar;
+};
+
+// Ours and the Haar baseline on the set in `dir` (annotations.csv), one thread; exits with ctest's skip
+// code when the set is absent.
+SetFigures evaluateSet(const std::filesystem::path& dir, const char* how) {
+    const std::filesystem::path csv = dir / "annotations.csv";
     if (!std::filesystem::exists(csv)) {
-        WARN("SKIPPED: " << csv.string() << " not found (set MIMICFACE_FACES_DEV_DIR)");
+        WARN("SKIPPED: " << csv.string() << " not found (" << how << ")");
         std::exit(77);  // ctest's SKIP_RETURN_CODE for this binary: reported as skipped, not passed
     }
     const auto set = readAnnotations(csv.string());
@@ -34,8 +43,13 @@ TEST_CASE("faces-dev: detection figures against the Haar baseline", "[detect][de
     cv::setNumThreads(1);
     const auto results = evaluateDetectors(csv.string(), *set, {ours, baseline}, 1);
     REQUIRE(results.ok());
-    const EvalSummary& mine = (*results)[0];
-    const EvalSummary& viola = (*results)[1];
+    return {(*results)[0], (*results)[1]};
+}
+
+}  // namespace
+
+TEST_CASE("faces-dev: detection figures against the Haar baseline", "[detect][devset]") {
+    const auto [mine, viola] = evaluateSet(MIMICFACE_FACES_DEV_DIR, "set MIMICFACE_FACES_DEV_DIR");
     INFO("ours " << mine.hits << "/" << mine.faces << " FP " << mine.falsePositives << "; Haar " << viola.hits << "/"
                  << viola.faces << " FP " << viola.falsePositives);
     CHECK(mine.images == 12);
@@ -49,4 +63,18 @@ TEST_CASE("faces-dev: detection figures against the Haar baseline", "[detect][de
     // The scoring reproduces faces-dev/BASELINE.md for the Haar cascade (24/28, 3 false positives).
     CHECK(viola.hits == 24);
     CHECK(viola.falsePositives == 3);
+}
+
+TEST_CASE("faces-extra: detection figures on the second set against the Haar baseline", "[detect][devset]") {
+    const auto [mine, viola] = evaluateSet(MIMICFACE_FACES_EXTRA_DIR, "run scripts/fetch-faces-extra");
+    INFO("ours " << mine.hits << "/" << mine.faces << " FP " << mine.falsePositives << "; Haar " << viola.hits << "/"
+                 << viola.faces << " FP " << viola.falsePositives);
+    CHECK(mine.images == 7);
+    CHECK(mine.faces == 24);
+    // Measured at the default pyramid (tenth round, with the off-skin route): 13/24 hits, 6 false
+    // positives (11/6 without it); Haar 18/24 with 20. The detection-rate target is not met here.
+    CHECK(mine.hits >= 12);
+    CHECK(mine.falsePositives <= 7);
+    CHECK(viola.hits == 18);
+    CHECK(viola.falsePositives == 20);
 }
