@@ -14,6 +14,7 @@ add_library(mimicface_detect STATIC
   block_components.cpp
   run_components.cpp
   area_resize.cpp
+  linear_warp.cpp
   face_box.cpp
   ranking.cpp
   detector.cpp

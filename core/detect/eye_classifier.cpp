@@ -1,6 +1,6 @@
 #include "core/detect/eye_classifier.h"
 
-#include <opencv2/imgproc.hpp>
+#include "core/detect/linear_warp.h"
 
 #include <bit>
 #include <cmath>
@@ -270,8 +270,7 @@ int EyeClassifier::windowsAt(const cv::Mat& grey, cv::Point2f eye, cv::Point2f a
         const cv::Point2d e = cv::Point2d(along) * pixel, n(-e.y, e.x);
         const cv::Point2d c(0.5 * side.width, 0.5 * side.height);
         const cv::Matx23d toImage(e.x, n.x, eye.x - c.x * e.x - c.y * n.x, e.y, n.y, eye.y - c.x * e.y - c.y * n.y);
-        cv::warpAffine(grey, crop_, cv::Mat(toImage), side, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                       cv::BORDER_REPLICATE);
+        warpLinear(grey, crop_, toImage, side);
         integrate();
         int window = index;
         for (int y = 0; y <= 2 * reach; y += 2) {

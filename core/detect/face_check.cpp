@@ -1,6 +1,7 @@
 #include "core/detect/face_check.h"
 
 #include "core/detect/eyes.h"
+#include "core/detect/linear_warp.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -119,7 +120,7 @@ FaceEvidence measureFace(const cv::Mat& grey, const cv::Mat& skin, cv::Point2f l
     if (std::min(e.cheekSkin, e.bridgeSkin) < skinFloor) return e;
 
     cv::Mat face;
-    cv::warpAffine(grey, face, cv::Mat(toImage), size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);
+    warpLinear(grey, face, toImage, size);
 
     // Rule 5 with the document's patch radius scaled to the face width (EyeConfig::patchRadiusFraction).
     const int radius = std::max(2, static_cast<int>(std::lround(eyes.patchRadiusFraction * size.width)));

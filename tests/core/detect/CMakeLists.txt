@@ -15,6 +15,7 @@ add_executable(detect_tests
   test_block_components.cpp
   test_run_components.cpp
   test_area_resize.cpp
+  test_linear_warp.cpp
   test_face_box.cpp
   test_ranking.cpp
   test_detector.cpp
