@@ -39,7 +39,8 @@ void padColumns(int targetSize, AreaResizeBuffers& b) {
     b.columnAlpha.assign(static_cast<size_t>(targetSize * b.columnStride), 0.f);
     std::fill(count.begin(), count.end(), 0);
     for (const AreaResizeBuffers::Weight& w : b.columns)
-        b.columnAlpha[static_cast<size_t>(w.target * b.columnStride + count[static_cast<size_t>(w.target)]++)] = w.alpha;
+        b.columnAlpha[static_cast<size_t>(w.target * b.columnStride + count[static_cast<size_t>(w.target)]++)] =
+            w.alpha;
 }
 
 // A source row as floats (exact), followed by columnStride zeros that the padded weights read.
@@ -80,7 +81,8 @@ void rowPass(AreaResizeBuffers& b) {
     // The products of terms k..k + 3 of targets t..t + 3, transposed: q[i] holds term k + i of each.
     const auto terms = [&](int t, int k, cv::v_float32x4 (&q)[4]) {
         cv::v_float32x4 p[4];
-        for (int j = 0; j < 4; ++j) p[j] = cv::v_load(row + first[t + j] + k) * cv::v_load(alpha + (t + j) * stride + k);
+        for (int j = 0; j < 4; ++j)
+            p[j] = cv::v_load(row + first[t + j] + k) * cv::v_load(alpha + (t + j) * stride + k);
         cv::v_transpose4x4(p[0], p[1], p[2], p[3], q[0], q[1], q[2], q[3]);
     };
     for (; t + 4 <= width; t += 4) {

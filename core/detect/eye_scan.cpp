@@ -231,12 +231,13 @@ bool offSkinRoute(const DetectorConfig& config, const EyeClassifier* classifier)
     return classifier && config.eyeCheck.offSkinWindows > 0;
 }
 
-// A pair with too little skin for the face check (EyeCheckConfig::offSkinWindows): the contrasts, some
-// skin, and each eye confirmed by offSkinWindows windows; its support measured as any accepted pair's.
+// A pair with too little skin for the face check, on the off-skin route (EyeCheckConfig::offSkinWindows):
+// the stricter contrasts, some skin, and each eye confirmed by offSkinWindows windows; its support
+// measured as any accepted pair's.
 bool acceptOffSkin(const FaceEvidence& e, Face& face, const cv::Mat& grey, const DetectorConfig& config,
                    EyeClassifier& classifier) {
     const EyeCheckConfig& check = config.eyeCheck;
-    if (check.offSkinWindows <= 0 || std::min(e.cheekSkin, e.bridgeSkin) < check.offSkinFloor ||
+    if (std::min(e.cheekSkin, e.bridgeSkin) < check.offSkinFloor ||
         !hasFaceContrasts(e, config.scan, check.offSkinSlack))
         return false;
     const int enough = std::max(check.offSkinWindows, check.supportWindows);
@@ -249,17 +250,17 @@ bool acceptOffSkin(const FaceEvidence& e, Face& face, const cv::Mat& grey, const
 // The face check, and with a classifier the learned eye check (EyeCheckConfig): a veto on the pairs
 // the face check accepts (one eye confirmed suffices), and a second route for pairs that miss its
 // contrasts narrowly (both eyes confirmed), and a third for pairs with too little skin (acceptOffSkin).
-// A `strict` pair (one of its blocks is the strict
-// binarisation's; `strictLeft`: the left one) must pass the face check with both eyes confirmed.
-// `face` is in grey's pixels. The second eye is only classified when the first does not decide, or for
-// the support of an accepted pair (EyeCheckConfig::supportWindows: windows at the weaker eye), which is
-// stored in `face`.
+// A `strict` pair (one of its blocks is the strict binarisation's; `strictLeft`: the left one) must pass
+// the face check with both eyes confirmed. `face` is in grey's pixels. The second eye is only classified
+// when the first does not decide, or for the support of an accepted pair (EyeCheckConfig::supportWindows:
+// windows at the weaker eye), which is stored in `face`.
 bool acceptPair(const FaceEvidence& e, Face& face, const cv::Mat& grey, const DetectorConfig& config,
                 EyeClassifier* classifier, bool strict, bool strictLeft) {
     const ScanConfig& scan = config.scan;
     const EyeCheckConfig& check = config.eyeCheck;
     if (!e.inside || e.correlation <= scan.minCorrelation) return false;
-    if (!fitsSkin(e, scan)) return classifier && acceptOffSkin(e, face, grey, config, *classifier);
+    if (!fitsSkin(e, scan))
+        return offSkinRoute(config, classifier) && acceptOffSkin(e, face, grey, config, *classifier);
     const bool contrasts = hasFaceContrasts(e, scan);
     if (!classifier) return contrasts;
     if (strict) return contrasts && acceptStrictPair(face, grey, check, *classifier, strictLeft);

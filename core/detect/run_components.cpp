@@ -49,7 +49,9 @@ void rowRuns(const uchar* row, int y, int width, bool ofSet, std::vector<PixelRu
     if (start >= 0) runs.push_back({y, start, width - 1});
 }
 
-std::int64_t squaresUpTo(std::int64_t k) { return k * (k + 1) * (2 * k + 1) / 6; }  // 0^2 + ... + k^2
+std::int64_t squaresUpTo(std::int64_t k) {
+    return k * (k + 1) * (2 * k + 1) / 6;
+}  // 0^2 + ... + k^2
 
 void addRun(RunComponent& c, const PixelRun& r) {
     const std::int64_t a = r.x0, b = r.x1, count = b - a + 1, row = r.y;

@@ -82,7 +82,8 @@ TEST_CASE("measureFace: an eye is its darkest iris-sized spot, so a bright lens 
     CHECK(mean.eyeCheekRatio > 0.9);
 }
 
-TEST_CASE("measureFace with a skin floor: the same evidence on skin, only the skin part below it", "[detect][facecheck]") {
+TEST_CASE("measureFace with a skin floor: the same evidence on skin, only the skin part below it",
+          "[detect][facecheck]") {
     const test::SyntheticFace face = test::makeSyntheticFace();
     const auto [grey, skin] = greyAndSkin(face);
     const ScanConfig scan;

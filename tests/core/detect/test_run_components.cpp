@@ -20,8 +20,7 @@ cv::Mat noiseBands(cv::RNG& rng, int t) {
 
 }  // namespace
 
-TEST_CASE("RunComponents gives cv::connectedComponentsWithStats' components, stats and label order",
-          "[detect][runs]") {
+TEST_CASE("RunComponents gives cv::connectedComponentsWithStats' components, stats and label order", "[detect][runs]") {
     cv::RNG rng(4);
     int compared = 0;
     for (int t = 0; t < 120; ++t) {
@@ -31,8 +30,8 @@ TEST_CASE("RunComponents gives cv::connectedComponentsWithStats' components, sta
                 const cv::Mat pixels = ofSet ? binary : binary == 0;
                 cv::Mat labels, stats, centroids;
                 const int algorithm = t % 2 ? cv::CCL_DEFAULT : cv::CCL_GRANA;  // the eye and region searches' choices
-                const int count = cv::connectedComponentsWithStats(pixels, labels, stats, centroids, connectivity, CV_32S,
-                                                                   algorithm);
+                const int count =
+                    cv::connectedComponentsWithStats(pixels, labels, stats, centroids, connectivity, CV_32S, algorithm);
                 RunComponents found;
                 found.find(binary, connectivity, ofSet);
                 REQUIRE(static_cast<int>(found.components().size()) == count - 1);
@@ -40,11 +39,13 @@ TEST_CASE("RunComponents gives cv::connectedComponentsWithStats' components, sta
                 for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
                 if (connectivity == 8) order = found.labelOrder();  // 4: SAUF numbers them in raster order
                 for (int label = 1; label < count; ++label) {
-                    INFO("image " << t << ", connectivity " << connectivity << ", set " << ofSet << ", label " << label);
+                    INFO("image " << t << ", connectivity " << connectivity << ", set " << ofSet << ", label "
+                                  << label);
                     const int index = order[static_cast<size_t>(label - 1)];
                     const RunComponent& c = found.components()[static_cast<size_t>(index)];
                     const cv::Rect box(stats.at<int>(label, cv::CC_STAT_LEFT), stats.at<int>(label, cv::CC_STAT_TOP),
-                                       stats.at<int>(label, cv::CC_STAT_WIDTH), stats.at<int>(label, cv::CC_STAT_HEIGHT));
+                                       stats.at<int>(label, cv::CC_STAT_WIDTH),
+                                       stats.at<int>(label, cv::CC_STAT_HEIGHT));
                     REQUIRE(c.box == box);
                     CHECK(c.area == stats.at<int>(label, cv::CC_STAT_AREA));
                     const cv::Mat own = labels(box) == label;
@@ -62,8 +63,8 @@ TEST_CASE("RunComponents gives cv::connectedComponentsWithStats' components, sta
 
 TEST_CASE("RunComponents tells components with holes by their Euler number", "[detect][runs]") {
     cv::Mat image = cv::Mat::zeros(12, 20, CV_8U);
-    cv::rectangle(image, {1, 1, 6, 6}, 255, 1);          // a square ring: one hole
-    image.at<uchar>(3, 3) = 255;                          // a pixel inside it: its own component
+    cv::rectangle(image, {1, 1, 6, 6}, 255, 1);                        // a square ring: one hole
+    image.at<uchar>(3, 3) = 255;                                       // a pixel inside it: its own component
     const cv::Point diamond[] = {{12, 2}, {11, 3}, {13, 3}, {12, 4}};  // 8-connected around (12, 3)
     for (const cv::Point& p : diamond) image.at<uchar>(p) = 255;
     cv::rectangle(image, {15, 5, 3, 4}, 255, cv::FILLED);  // a solid block
