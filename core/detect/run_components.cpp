@@ -86,7 +86,7 @@ void RunComponents::find(const cv::Mat& binary, int connectivity, bool ofSet) {
     // Union-find; the root of a set is its smallest run, so its first in raster order.
     parent_.resize(runs_.size());
     std::iota(parent_.begin(), parent_.end(), 0);
-    std::vector<int> adjacencies(runs_.size(), 0);
+    adjacencies_.assign(runs_.size(), 0);
     const auto root = [this](int i) {
         while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
         return i;
@@ -99,8 +99,8 @@ void RunComponents::find(const cv::Mat& binary, int connectivity, bool ofSet) {
             for (int a = above; a < rowStart_[y] && runs_[a].x0 <= runs_[i].x1 + reach; ++a) {
                 int ra = root(a), ri = root(i);
                 if (ra > ri) std::swap(ra, ri);
-                if (ra != ri) parent_[ri] = ra, adjacencies[ra] += adjacencies[ri];
-                ++adjacencies[ra];
+                if (ra != ri) parent_[ri] = ra, adjacencies_[ra] += adjacencies_[ri];
+                ++adjacencies_[ra];
             }
         }
     }
@@ -113,7 +113,7 @@ void RunComponents::find(const cv::Mat& binary, int connectivity, bool ofSet) {
             componentOfRun_[i] = static_cast<int>(components_.size());
             components_.push_back({});
             components_.back().firstRun = i;
-            components_.back().adjacencies = adjacencies[i];
+            components_.back().adjacencies = adjacencies_[i];
         } else {
             componentOfRun_[i] = componentOfRun_[r];
         }

@@ -55,7 +55,7 @@ public:
 
 private:
     std::vector<PixelRun> runs_;
-    std::vector<int> rowStart_, parent_, componentOfRun_;
+    std::vector<int> rowStart_, parent_, adjacencies_, componentOfRun_;  // reused between calls
     std::vector<RunComponent> components_;
 };
 
