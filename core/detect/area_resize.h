@@ -2,9 +2,10 @@
 // Downsampling by area averaging, byte for byte what cv::resize(src, dst, {}, scale, scale,
 // cv::INTER_AREA) gives for a non-integer 1 / scale (OpenCV 4.6's resizeArea_, float weights),
 // computed faster: OpenCV repeats a source row's horizontal pass for each of the (one or two)
-// output rows it straddles. The scan resamples the photo at every pyramid level; cv::resize was a
-// fifth of the detector's time at pyramid step 1.19, resizeArea about half that (README, seventh
-// round).
+// output rows it straddles, and its sums are in 4-wide vectors here (the same additions in the same
+// order; tenth round). The scan resamples the photo at every pyramid level; cv::resize was a fifth of
+// the detector's time at pyramid step 1.19, resizeArea about half that (README, seventh round), and
+// after the vectors 7-8 %.
 
 #include <opencv2/core.hpp>
 
