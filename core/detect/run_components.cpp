@@ -15,9 +15,12 @@ namespace {
 // Bit i: whether pixel x + i of the row is set (non-zero), for the 64 pixels from x (those from `end`
 // on count as unset); 16 pixels per vector comparison.
 std::uint64_t setBits(const uchar* row, int x, int end) {
-    alignas(16) uchar tail[64] = {};
+    alignas(16) uchar tail[64];
     const uchar* p = row + x;
-    if (end - x < 64) p = static_cast<const uchar*>(std::memcpy(tail, p, static_cast<size_t>(end - x)));
+    if (end - x < 64) {  // the row's last pixels, padded with unset ones
+        std::memset(tail, 0, sizeof tail);
+        p = static_cast<const uchar*>(std::memcpy(tail, p, static_cast<size_t>(end - x)));
+    }
     const cv::v_uint8x16 zero = cv::v_setzero_u8();
     std::uint64_t bits = 0;
     for (int i = 0; i < 4; ++i)
@@ -49,9 +52,10 @@ void rowRuns(const uchar* row, int y, int width, bool ofSet, std::vector<PixelRu
     if (start >= 0) runs.push_back({y, start, width - 1});
 }
 
+// 0^2 + 1^2 + ... + k^2
 std::int64_t squaresUpTo(std::int64_t k) {
     return k * (k + 1) * (2 * k + 1) / 6;
-}  // 0^2 + ... + k^2
+}
 
 void addRun(RunComponent& c, const PixelRun& r) {
     const std::int64_t a = r.x0, b = r.x1, count = b - a + 1, row = r.y;
