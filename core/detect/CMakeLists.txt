@@ -9,7 +9,7 @@ add_library(mimicface_detect STATIC
   regions.cpp
   eyes.cpp
   face_check.cpp
-  eye_classifier.cpp
+  window_cascade.cpp
   eye_scan.cpp
   block_components.cpp
   run_components.cpp

@@ -160,41 +160,52 @@ struct FaceBoxConfig {
     double below = 1.75;   // d4
 };
 
-// The learned eye check (ours, a deviation from chapter 4; README "Eye classifier", eye_classifier.h):
+// Windows of a Haar cascade around one point of a hypothesis (WindowCascade::windowsAt): sides from
+// windowMin to windowMax eye distances in steps of scaleFactor, centres within centreTolerance window
+// sides of the point.
+struct CascadeWindows {
+    double windowMin = 0.35, windowMax = 0.75;
+    double scaleFactor = 1.2;
+    double centreTolerance = 0.5;
+};
+
+// The learned eye check (ours, a deviation from chapter 4; README "Eye classifier", window_cascade.h):
 // OpenCV's Haar eye cascade, evaluated only on windows centred near each eye of a pair.
 struct EyeCheckConfig {
     bool enabled = true;
     std::string cascadePath;  // empty: haarcascade_eye.xml from Debian's opencv-data
-    // Window sides from windowMin to windowMax eye distances in steps of scaleFactor (an eye with its
-    // lids and corners is about 0.5 eye distances wide), centres within centreTolerance window sides
-    // of the eye, on OpenCV's grid of a tenth of the window.
-    double windowMin = 0.35, windowMax = 0.75;
-    double scaleFactor = 1.2;
-    double centreTolerance = 0.5;
+    // An eye with its lids and corners is about 0.5 eye distances wide.
+    CascadeWindows windows;
     // Veto: a pair that passes the face check needs at least vetoWindows accepted windows at one of
-    // its eyes. Vouch: a pair that misses only the contrasts, by at most vouchSlack, is accepted with
-    // at least vouchWindows at each eye (0 = off).
+    // its eyes.
     int vetoWindows = 1;
-    int vouchWindows = 4;
-    double vouchSlack = 0.1;
     // A pair using a block of the strict binarisation (ScanConfig::strictRelativeValley) must pass the
     // face check and have at least strictWindows accepted windows at each eye (eighth round).
     int strictWindows = 1;
-    // Off skin (tenth round): a pair whose cheeks or nose bridge are too little skin for the face check
-    // (ScanConfig::minCheekSkin, minBridgeSkin: a face half in coloured light, a colour cast, a skin tone
-    // outside Table 4.1) is accepted when it passes the contrasts with offSkinSlack (negative: stricter
-    // than the face check) and each eye has at least offSkinWindows accepted windows, with at least
-    // offSkinFloor of its cheeks and of its bridge skin (0 windows = off). On a second photo set (README):
-    // +2.9 hits per pyramid phase, 0.7 fewer false positives; faces-dev's detections unchanged.
-    int offSkinWindows = 8;
-    double offSkinFloor = 0.1;
-    double offSkinSlack = -0.1;
     // Support (sixth round; ranking.h): each accepted pair's accepted windows at its weaker eye,
     // counted up to supportWindows (0 = not measured). Of overlapping faces the better-supported one
     // wins before the better-scoring one, and a face inside a larger one is kept when it has the more
     // support: the cascade's eye evidence, not the brightness ratios of the score, decides which of
     // two pairs of one face holds the eyes.
     int supportWindows = 4;
+};
+
+// The face-cascade route (ours, eleventh round; README "Face cascade route", window_cascade.h):
+// OpenCV's frontal-face cascade on windows around the face centre a pair implies, in the frame of its
+// eye line, so that a tilted face is upright for it. A pair that the face check and the eye check do
+// not accept (too little skin in coloured light or for Table 4.1, contrasts missed narrowly, eyes
+// closed or looking down for the eye cascade) is accepted when at least minWindows face windows are,
+// its cheeks are at least skinFloor skin and its contrasts pass within slack; its eye support is
+// measured as any accepted pair's. Needs the eye check (0 windows = off).
+struct FaceCascadeConfig {
+    std::string cascadePath;  // empty: haarcascade_frontalface_default.xml from Debian's opencv-data
+    // The cascade's 24 px window holds a face about 2.8 eye distances wide whose centre is 0.45 eye
+    // distances under the eye line (cv::CascadeClassifier's finds on faces-dev's faces, README).
+    CascadeWindows windows{.windowMin = 2.2, .windowMax = 3.6, .scaleFactor = 1.1, .centreTolerance = 0.1};
+    double centreBelow = 0.45;
+    int minWindows = 3;
+    double skinFloor = 0.1;
+    double slack = 0.1;
 };
 
 // The image-adaptive skin model (ours, sixth round; skin_model.h): a CbCr Gaussian fitted to the
@@ -221,6 +232,7 @@ struct DetectorConfig {
     FaceBoxConfig box;
     ScanConfig scan;
     EyeCheckConfig eyeCheck;
+    FaceCascadeConfig faceCascade;
     AdaptiveSkinConfig adaptiveSkin;
     // Detected boxes overlapping more than this (IoU) with a better one are dropped (ours).
     double duplicateIoU = 0.3;

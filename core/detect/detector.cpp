@@ -2,7 +2,7 @@
 
 #include "core/detect/area_resize.h"
 #include "core/detect/colour.h"
-#include "core/detect/eye_classifier.h"
+#include "core/detect/window_cascade.h"
 #include "core/detect/eye_scan.h"
 #include "core/detect/eyes.h"
 #include "core/detect/ranking.h"
@@ -78,16 +78,21 @@ Result<std::vector<Face>> detectFaces(const cv::Mat& bgr, const DetectorConfig& 
 
     std::vector<Face> faces;
     if (config.scan.enabled) {
-        EyeClassifier* eyeClassifier = nullptr;
+        Cascades cascades;
         if (config.eyeCheck.enabled) {
-            Result<EyeClassifier*> loaded = threadEyeClassifier(config.eyeCheck);
-            if (!loaded) return loaded.error();
-            eyeClassifier = *loaded;
+            Result<WindowCascade*> eyes = threadCascade(config.eyeCheck.cascadePath, kEyeCascade);
+            if (!eyes) return eyes.error();
+            cascades.eyes = *eyes;
+            if (config.faceCascade.minWindows > 0) {
+                Result<WindowCascade*> faces = threadCascade(config.faceCascade.cascadePath, kFaceCascade);
+                if (!faces) return faces.error();
+                cascades.faces = *faces;
+            }
         }
         cv::Mat workGrey = grey;  // the same conversion when the photo is worked on at full size
         if (scale < 1.0) cv::cvtColor(work, workGrey, cv::COLOR_BGR2GRAY);
         ScanDebug scanDebug;
-        for (Face& f : scanFaces(workGrey, skin, config, debug ? &scanDebug : nullptr, eyeClassifier)) {
+        for (Face& f : scanFaces(workGrey, skin, config, debug ? &scanDebug : nullptr, cascades)) {
             f.scaleBy(1.0 / scale);
             faces.push_back(f);
         }

@@ -179,10 +179,10 @@ void resampleLevel(const cv::Mat& grey, double scale, cv::Mat& level) {
 }
 
 // Counts of accepted eye-cascade windows at a pair's eyes, each evaluated only when asked for and only
-// as far as asked (EyeClassifier::windowsAt): asking again for more goes on where the count stopped.
+// as far as asked (WindowCascade::windowsAt): asking again for more goes on where the count stopped.
 class EyeWindows {
 public:
-    EyeWindows(const Face& face, const cv::Mat& grey, const EyeCheckConfig& check, EyeClassifier& classifier)
+    EyeWindows(const Face& face, const cv::Mat& grey, const EyeCheckConfig& check, WindowCascade& classifier)
         : face_(face), grey_(grey), check_(check), classifier_(classifier) {
         const cv::Point2f axis = face.rightEye - face.leftEye;
         distance_ = cv::norm(axis);
@@ -197,23 +197,23 @@ public:
     }
 
 private:
-    int count(EyeClassifier::WindowCount& state, cv::Point2f eye, int enough) {
-        return classifier_.windowsAt(grey_, eye, along_, distance_, check_, enough, state);
+    int count(WindowCascade::WindowCount& state, cv::Point2f eye, int enough) {
+        return classifier_.windowsAt(grey_, eye, along_, distance_, check_.windows, enough, state);
     }
     const Face& face_;
     const cv::Mat& grey_;
     const EyeCheckConfig& check_;
-    EyeClassifier& classifier_;
+    WindowCascade& classifier_;
     double distance_;
     cv::Point2f along_;
-    EyeClassifier::WindowCount left_, right_;
+    WindowCascade::WindowCount left_, right_;
 };
 
 // The eye check of a pair that uses a block of the strict binarisation (ScanConfig::strictRelativeValley)
 // and passed the face check: both eyes confirmed (EyeCheckConfig::strictWindows). Most such pairs fail
 // it, so the eye of the strict block (the likelier to fail) is classified first, each eye only up to the
 // count needed, and the support (up to supportWindows, as for any accepted pair) only once accepted.
-bool acceptStrictPair(Face& face, const cv::Mat& grey, const EyeCheckConfig& check, EyeClassifier& classifier,
+bool acceptStrictPair(Face& face, const cv::Mat& grey, const EyeCheckConfig& check, WindowCascade& classifier,
                       bool leftFirst) {
     const int needed = check.strictWindows;
     EyeWindows windows(face, grey, check, classifier);
@@ -226,61 +226,69 @@ bool acceptStrictPair(Face& face, const cv::Mat& grey, const EyeCheckConfig& che
     return true;
 }
 
-// Whether the scan uses the off-skin route (EyeCheckConfig::offSkinWindows).
-bool offSkinRoute(const DetectorConfig& config, const EyeClassifier* classifier) {
-    return classifier && config.eyeCheck.offSkinWindows > 0;
+// Whether the scan uses the face-cascade route (FaceCascadeConfig; it measures the eye support).
+bool faceCascadeRoute(const DetectorConfig& config, const Cascades& cascades) {
+    return cascades.eyes && cascades.faces && config.faceCascade.minWindows > 0;
 }
 
-// A pair with too little skin for the face check, on the off-skin route (EyeCheckConfig::offSkinWindows):
-// the stricter contrasts, some skin, and each eye confirmed by offSkinWindows windows; its support
-// measured as any accepted pair's.
-bool acceptOffSkin(const FaceEvidence& e, Face& face, const cv::Mat& grey, const DetectorConfig& config,
-                   EyeClassifier& classifier) {
-    const EyeCheckConfig& check = config.eyeCheck;
-    if (std::min(e.cheekSkin, e.bridgeSkin) < check.offSkinFloor ||
-        !hasFaceContrasts(e, config.scan, check.offSkinSlack))
-        return false;
-    const int enough = std::max(check.offSkinWindows, check.supportWindows);
-    EyeWindows windows(face, grey, check, classifier);
-    if (windows.left(enough) < check.offSkinWindows || windows.right(enough) < check.offSkinWindows) return false;
-    if (check.supportWindows > 0) face.eyeSupport = std::min(windows.support(enough), check.supportWindows);
-    return true;
+// Accepted face-cascade windows at the face centre the pair implies (FaceCascadeConfig), counted up to
+// minWindows.
+int faceWindows(const Face& face, const cv::Mat& grey, const FaceCascadeConfig& route, WindowCascade& cascade) {
+    const cv::Point2f axis = face.rightEye - face.leftEye;
+    const double distance = cv::norm(axis);
+    const cv::Point2f along = axis * static_cast<float>(1.0 / distance), down(-along.y, along.x);
+    const cv::Point2f centre =
+        0.5f * (face.leftEye + face.rightEye) + down * static_cast<float>(route.centreBelow * distance);
+    return cascade.windowsAt(grey, centre, along, distance, route.windows, route.minWindows);
 }
 
-// The face check, and with a classifier the learned eye check (EyeCheckConfig): a veto on the pairs
-// the face check accepts (one eye confirmed suffices), and a second route for pairs that miss its
-// contrasts narrowly (both eyes confirmed), and a third for pairs with too little skin (acceptOffSkin).
-// A `strict` pair (one of its blocks is the strict binarisation's; `strictLeft`: the left one) must pass
-// the face check with both eyes confirmed. `face` is in grey's pixels. The second eye is only classified
-// when the first does not decide, or for the support of an accepted pair (EyeCheckConfig::supportWindows:
-// windows at the weaker eye), which is stored in `face`.
-bool acceptPair(const FaceEvidence& e, Face& face, const cv::Mat& grey, const DetectorConfig& config,
-                EyeClassifier* classifier, bool strict, bool strictLeft) {
-    const ScanConfig& scan = config.scan;
+// The face check, and with the eye cascade the learned eye check's veto (EyeCheckConfig): one eye
+// confirmed suffices. A `strict` pair (one of its blocks is the strict binarisation's; `strictLeft`: the
+// left one) needs both eyes confirmed. The second eye is only classified when the first does not
+// decide, or for the support of an accepted pair (EyeCheckConfig::supportWindows: windows at the
+// weaker eye), which is stored in `face`.
+bool acceptByChecks(const FaceEvidence& e, Face& face, const cv::Mat& grey, const DetectorConfig& config,
+                    WindowCascade* eyeCascade, bool strict, bool strictLeft) {
     const EyeCheckConfig& check = config.eyeCheck;
-    if (!e.inside || e.correlation <= scan.minCorrelation) return false;
-    if (!fitsSkin(e, scan))
-        return offSkinRoute(config, classifier) && acceptOffSkin(e, face, grey, config, *classifier);
-    const bool contrasts = hasFaceContrasts(e, scan);
-    if (!classifier) return contrasts;
-    if (strict) return contrasts && acceptStrictPair(face, grey, check, *classifier, strictLeft);
-    if (!contrasts && (check.vouchWindows <= 0 || !hasFaceContrasts(e, scan, check.vouchSlack))) return false;
-    const int needed = contrasts ? check.vetoWindows : check.vouchWindows;
+    if (!fitsSkin(e, config.scan) || !hasFaceContrasts(e, config.scan)) return false;
+    if (!eyeCascade) return true;
+    if (strict) return acceptStrictPair(face, grey, check, *eyeCascade, strictLeft);
+    const int needed = check.vetoWindows;
     const int enough = std::max(needed, check.supportWindows);  // one count serves the check and the support
-    EyeWindows windows(face, grey, check, *classifier);
-    if (needed > 0) {
-        const bool left = windows.left(enough) >= needed;
-        const bool decided = left == contrasts;  // veto: a confirmed eye suffices; vouch: a failed eye decides
-        if (!(decided ? left : windows.right(enough) >= needed)) return false;
-    }
+    EyeWindows windows(face, grey, check, *eyeCascade);
+    if (needed > 0 && windows.left(enough) < needed && windows.right(enough) < needed) return false;
     if (check.supportWindows > 0) face.eyeSupport = std::min(windows.support(enough), check.supportWindows);
     return true;
+}
+
+// The face-cascade route (FaceCascadeConfig) for a pair the checks rejected: some skin on its cheeks,
+// the contrasts within the route's slack, and the face cascade's windows at its face centre; its eye
+// support is measured as any accepted pair's.
+bool acceptByFaceCascade(const FaceEvidence& e, Face& face, const cv::Mat& grey, const DetectorConfig& config,
+                         const Cascades& cascades) {
+    const FaceCascadeConfig& route = config.faceCascade;
+    if (!faceCascadeRoute(config, cascades) || e.cheekSkin < route.skinFloor ||
+        !hasFaceContrasts(e, config.scan, route.slack) ||
+        faceWindows(face, grey, route, *cascades.faces) < route.minWindows)
+        return false;
+    const int support = config.eyeCheck.supportWindows;
+    if (support > 0) face.eyeSupport = EyeWindows(face, grey, config.eyeCheck, *cascades.eyes).support(support);
+    return true;
+}
+
+// The eye-and-cheek area inside the image and rule 5 where the scan uses it, then the checks, then the
+// face-cascade route. `face` is in grey's pixels.
+bool acceptPair(const FaceEvidence& e, Face& face, const cv::Mat& grey, const DetectorConfig& config,
+                const Cascades& cascades, bool strict, bool strictLeft) {
+    if (!e.inside || e.correlation <= config.scan.minCorrelation) return false;
+    return acceptByChecks(e, face, grey, config, cascades.eyes, strict, strictLeft) ||
+           acceptByFaceCascade(e, face, grey, config, cascades);
 }
 
 }  // namespace
 
 std::vector<Face> scanFaces(const cv::Mat& grey, const cv::Mat& skin, const DetectorConfig& config, ScanDebug* debug,
-                            EyeClassifier* eyeClassifier) {
+                            const Cascades& cascades) {
     const ScanConfig& scan = config.scan;
     const EyeConfig& eyes = config.eyes;
     std::vector<Face> faces;
@@ -291,12 +299,12 @@ std::vector<Face> scanFaces(const cv::Mat& grey, const cv::Mat& skin, const Dete
     const double largest = std::min(grey.cols, grey.rows);
     // Kept between calls (per thread): the next photo of a similar size reuses the touched pages.
     thread_local LevelImages images;
-    const bool strict = eyeClassifier && scan.strictRelativeValley > 0.0 && config.eyeCheck.strictWindows > 0;
-    // The least skin with which a pair can be accepted: pairs with less are not measured further (with
-    // debug output, every pair is).
+    const bool strict = cascades.eyes && scan.strictRelativeValley > 0.0 && config.eyeCheck.strictWindows > 0;
+    // The least cheek skin with which a pair can be accepted: pairs with less are not measured further
+    // (with debug output, every pair is).
     const double skinFloor = debug ? 0.0
-                             : offSkinRoute(config, eyeClassifier) ? config.eyeCheck.offSkinFloor
-                                                                    : std::min(scan.minCheekSkin, scan.minBridgeSkin);
+                             : faceCascadeRoute(config, cascades) ? std::min(config.faceCascade.skinFloor, scan.minCheekSkin)
+                                                                  : scan.minCheekSkin;
     for (double faceWidth = std::max(4.0, scan.minFaceWidth); faceWidth <= largest; faceWidth *= step) {
         const double scale = width / faceWidth;
         // The size cv::resize computes for these factors, so that it writes into the views.
@@ -325,7 +333,7 @@ std::vector<Face> scanFaces(const cv::Mat& grey, const cv::Mat& skin, const Dete
                 const float back = static_cast<float>(1.0 / scale);
                 Face face = faceFromEyes(a.centre * back, b.centre * back, config.box, faceScore(evidence));
                 if (debug) debug->tested.push_back(face), debug->evidence.push_back(evidence);
-                if (acceptPair(evidence, face, grey, config, eyeClassifier, a.strict || b.strict, a.strict))
+                if (acceptPair(evidence, face, grey, config, cascades, a.strict || b.strict, a.strict))
                     faces.push_back(face);
             }
     }

@@ -5,7 +5,7 @@
 // with warm background, hair or each other in the skin mask are still found.
 
 #include "core/detect/config.h"
-#include "core/detect/eye_classifier.h"
+#include "core/detect/window_cascade.h"
 #include "core/detect/face_box.h"
 #include "core/detect/face_check.h"
 
@@ -22,10 +22,17 @@ struct ScanDebug {
     std::vector<FaceEvidence> evidence;
 };
 
+// The cascades of the learned checks (window_cascade.h); null: that check is off.
+struct Cascades {
+    WindowCascade* eyes = nullptr;   // the eye check (EyeCheckConfig)
+    WindowCascade* faces = nullptr;  // the face-cascade route (FaceCascadeConfig; needs `eyes`)
+};
+
 // Faces in the grey image (CV_8U) with its skin mask (same size), before duplicate removal;
-// score = faceScore. With an eyeClassifier, a pair must also pass the learned eye check
-// (config.eyeCheck: veto or vouch), and each face carries its eyeSupport for the ranking.
+// score = faceScore. With the eye cascade, a pair must also pass the learned eye check
+// (config.eyeCheck's veto), and each face carries its eyeSupport for the ranking; with the face
+// cascade too, pairs the checks reject may be accepted by the face-cascade route.
 std::vector<Face> scanFaces(const cv::Mat& grey, const cv::Mat& skin, const DetectorConfig& config,
-                            ScanDebug* debug = nullptr, EyeClassifier* eyeClassifier = nullptr);
+                            ScanDebug* debug = nullptr, const Cascades& cascades = {});
 
 }  // namespace mf::detect

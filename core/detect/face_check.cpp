@@ -117,7 +117,7 @@ FaceEvidence measureFace(const cv::Mat& grey, const cv::Mat& skin, cv::Point2f l
     const cv::Rect cheeks(cvRound(l.x), cvRound(l.y + 0.35 * d), cvRound(d), cvRound(0.95 * d));
     e.cheekSkin = warpedMean(skin, toImage, size, cheeks) / 255.0;
     e.bridgeSkin = warpedMean(skin, toImage, size, centred({0.5f * (l.x + r.x), l.y}, 0.4 * d, 0.4 * d)) / 255.0;
-    if (std::min(e.cheekSkin, e.bridgeSkin) < skinFloor) return e;
+    if (e.cheekSkin < skinFloor) return e;
 
     cv::Mat face;
     warpLinear(grey, face, toImage, size);

@@ -34,8 +34,8 @@ cv::Point2f normalisedEye(bool right, const ScanConfig& scan, const FaceBoxConfi
 double warpedMean(const cv::Mat& image, const cv::Matx23d& toImage, cv::Size size, cv::Rect rect);
 
 // The evidence for the pair. The grey measurements (the costlier half) are left at their defaults when
-// the cheeks' or the bridge's skin fraction is below skinFloor (0: always measured): the caller passes
-// the least skin with which a pair can still be accepted.
+// the cheeks' skin fraction is below skinFloor (0: always measured): the caller passes the least cheek
+// skin with which a pair can still be accepted.
 FaceEvidence measureFace(const cv::Mat& grey, const cv::Mat& skin, cv::Point2f leftEye, cv::Point2f rightEye,
                          const ScanConfig& scan, const EyeConfig& eyes, const FaceBoxConfig& box,
                          double skinFloor = 0.0);

@@ -1,25 +1,15 @@
 #include "core/detect/haar_baseline.h"
 
-#include <opencv2/imgproc.hpp>
+#include "core/detect/window_cascade.h"
 
-#include <filesystem>
+#include <opencv2/imgproc.hpp>
 
 namespace mf::detect {
 
 Result<HaarDetector> HaarDetector::load(const std::string& path) {
-    std::string file = path;
-    if (file.empty()) {
-        for (const char* dir : {"/usr/share/opencv4/haarcascades", "/usr/share/opencv/haarcascades"}) {
-            const std::string candidate = std::string(dir) + "/haarcascade_frontalface_default.xml";
-            if (std::filesystem::exists(candidate)) {
-                file = candidate;
-                break;
-            }
-        }
-        if (file.empty())
-            return Error{"haarcascade_frontalface_default.xml not found in /usr/share/opencv4/haarcascades "
-                         "(install Debian's opencv-data)"};
-    }
+    const std::string file = path.empty() ? debianCascade(kFaceCascade) : path;
+    if (file.empty())
+        return Error{kFaceCascade + " not found in /usr/share/opencv4/haarcascades (install Debian's opencv-data)"};
     HaarDetector detector;
     detector.path_ = file;
     try {

@@ -10,7 +10,7 @@ add_executable(detect_tests
   test_regions.cpp
   test_eyes.cpp
   test_face_check.cpp
-  test_eye_classifier.cpp
+  test_window_cascade.cpp
   test_eye_scan.cpp
   test_block_components.cpp
   test_run_components.cpp

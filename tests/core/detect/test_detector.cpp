@@ -79,8 +79,7 @@ TEST_CASE("the eye-pair scan finds a face merged with skin-coloured background",
     const auto withoutScan = detectFaces(face.image, documentOnly);
     REQUIRE(withoutScan.ok());
     CHECK(withoutScan->empty());
-    // Drawn blobs are no eyes to the learned eye check (EyeCheckConfig), which vetoes them; this
-    // test is about the scan's geometry, so the check is off here.
+    // This test is about the scan's geometry, so the learned checks are off here.
     DetectorConfig scanOnly;
     scanOnly.eyeCheck.enabled = false;
     const auto faces = detectFaces(face.image, scanOnly);
@@ -88,7 +87,17 @@ TEST_CASE("the eye-pair scan finds a face merged with skin-coloured background",
     REQUIRE(faces->size() == 1);
     CHECK(cv::norm(faces->front().leftEye - face.leftEye) < 3.0);
     CHECK(cv::norm(faces->front().rightEye - face.rightEye) < 3.0);
+    // Drawn blobs are no eyes to the learned eye check (EyeCheckConfig), which vetoes them, but
+    // Haar's frontal-face cascade takes the drawing for a face: the face-cascade route accepts it.
+    DetectorConfig eyeCheckOnly;
+    eyeCheckOnly.faceCascade.minWindows = 0;
+    const auto vetoed = detectFaces(face.image, eyeCheckOnly);
+    REQUIRE(vetoed.ok());
+    CHECK(vetoed->empty());
     const auto checked = detectFaces(face.image);
     REQUIRE(checked.ok());
-    CHECK(checked->empty());
+    REQUIRE(checked->size() == 1);
+    CHECK(cv::norm(checked->front().leftEye - face.leftEye) < 3.0);
+    CHECK(cv::norm(checked->front().rightEye - face.rightEye) < 3.0);
+    CHECK(checked->front().eyeSupport == 0);
 }

@@ -77,7 +77,7 @@ TEST_CASE("scanFaces: the strict binarisation separates eyes from their brows, a
     cv::Mat skin;
     const cv::Mat grey = browFace(skin);
     const cv::Point2f left(125, 140), right(175, 140);
-    const auto classifier = threadEyeClassifier(EyeCheckConfig{});
+    const auto classifier = threadCascade({}, kEyeCascade);
     REQUIRE(classifier.ok());
     DetectorConfig config;
     config.scan.localValley = 0.0;  // the relative rules alone (the local rule also separates these brows)
@@ -89,7 +89,7 @@ TEST_CASE("scanFaces: the strict binarisation separates eyes from their brows, a
     };
     config.scan.strictRelativeValley = 0.0;
     ScanDebug without;
-    scanFaces(grey, skin, config, &without, *classifier);
+    scanFaces(grey, skin, config, &without, {*classifier});
     CHECK(testedOnTheEyes(without).empty());
 
     config.scan.strictRelativeValley = DetectorConfig{}.scan.strictRelativeValley;
@@ -98,7 +98,7 @@ TEST_CASE("scanFaces: the strict binarisation separates eyes from their brows, a
     CHECK(testedOnTheEyes(noClassifier).empty());
 
     ScanDebug with;
-    const std::vector<Face> faces = scanFaces(grey, skin, config, &with, *classifier);
+    const std::vector<Face> faces = scanFaces(grey, skin, config, &with, {*classifier});
     const std::vector<size_t> found = testedOnTheEyes(with);
     REQUIRE_FALSE(found.empty());
     // The pair passes the face check, but drawn blobs are no eyes to the cascade: rejected.
@@ -158,10 +158,10 @@ TEST_CASE("scanFaces measures the eye support of accepted pairs when it has the 
     const std::vector<Face> unchecked = scanFaces(grey, skin, config);
     REQUIRE_FALSE(unchecked.empty());
     for (const Face& f : unchecked) CHECK(f.eyeSupport == -1);  // no classifier: not measured
-    const auto classifier = threadEyeClassifier(config.eyeCheck);
+    const auto classifier = threadCascade(config.eyeCheck.cascadePath, kEyeCascade);
     REQUIRE(classifier.ok());
     config.eyeCheck.vetoWindows = 0;  // drawn blobs are no eyes to the cascade: keep the pairs to measure them
-    const std::vector<Face> checked = scanFaces(grey, skin, config, nullptr, *classifier);
+    const std::vector<Face> checked = scanFaces(grey, skin, config, nullptr, {*classifier});
     REQUIRE(checked.size() == unchecked.size());
     for (const Face& f : checked) {
         CHECK(f.eyeSupport >= 0);
@@ -186,7 +186,7 @@ void writeAcceptingCascade(const std::string& path) {
 
 }  // namespace
 
-TEST_CASE("scanFaces: a face with too little skin for the face check needs both eyes confirmed and some skin",
+TEST_CASE("scanFaces: the face-cascade route accepts pairs the checks reject, with some cheek skin and near contrasts",
           "[detect][scan]") {
     const test::SyntheticFace face = test::makeSyntheticFace();
     cv::Mat grey, skin(face.image.size(), CV_8U, cv::Scalar(0));
@@ -195,31 +195,35 @@ TEST_CASE("scanFaces: a face with too little skin for the face check needs both 
     // Every third column of the face is skin: a third of its cheeks and bridge, short of the face check's 0.6.
     cv::Mat sparse = cv::Mat::zeros(skin.size(), CV_8U);
     for (int x = 0; x < skin.cols; x += 3) skin.col(x).copyTo(sparse.col(x));
+    const auto onEyes = [&](const Face& f) { return onTheEyes(f, face.leftEye, face.rightEye); };
 
     const mf::test::ScratchDir dir("mimicface-detect-scan");
-    DetectorConfig config;
-    config.eyeCheck.cascadePath = dir.file("accepting.xml");
-    writeAcceptingCascade(config.eyeCheck.cascadePath);
-    const auto accepting = threadEyeClassifier(config.eyeCheck);
-    REQUIRE(accepting.ok());
-    REQUIRE_FALSE(scanFaces(grey, skin, config, nullptr, *accepting).empty());  // the face check's route
+    const std::string acceptingPath = dir.file("accepting.xml");
+    writeAcceptingCascade(acceptingPath);
+    const auto accepting = threadCascade(acceptingPath, kEyeCascade);
+    const auto haarEyes = threadCascade({}, kEyeCascade), haarFaces = threadCascade({}, kFaceCascade);
+    REQUIRE((accepting.ok() && haarEyes.ok() && haarFaces.ok()));
+    const DetectorConfig config;
 
-    const std::vector<Face> offSkin = scanFaces(grey, sparse, config, nullptr, *accepting);
-    REQUIRE_FALSE(offSkin.empty());
-    const auto onEyes = [&](const Face& f) {
-        return cv::norm(f.leftEye - face.leftEye) < 3.0 && cv::norm(f.rightEye - face.rightEye) < 3.0;
-    };
+    // Too little skin for the checks: accepted by the face windows, with the eye support measured.
+    REQUIRE(scanFaces(grey, sparse, config, nullptr, {*accepting}).empty());
+    const std::vector<Face> offSkin = scanFaces(grey, sparse, config, nullptr, {*accepting, *accepting});
     CHECK(std::any_of(offSkin.begin(), offSkin.end(), onEyes));
     for (const Face& f : offSkin) CHECK(f.eyeSupport == config.eyeCheck.supportWindows);
+    // Skin enough, but the eye cascade vetoes the drawn blobs (as it does closed eyes): the face windows
+    // accept the pair, with no eye support.
+    REQUIRE(scanFaces(grey, skin, config, nullptr, {*haarEyes}).empty());
+    const std::vector<Face> vetoed = scanFaces(grey, skin, config, nullptr, {*haarEyes, *accepting});
+    CHECK(std::any_of(vetoed.begin(), vetoed.end(), onEyes));
+    for (const Face& f : vetoed) CHECK(f.eyeSupport == 0);
 
-    DetectorConfig noRoute = config;
-    noRoute.eyeCheck.offSkinWindows = 0;
-    CHECK(scanFaces(grey, sparse, noRoute, nullptr, *accepting).empty());
-    DetectorConfig floor = config;
-    floor.eyeCheck.offSkinFloor = 0.5;  // more skin than the sparse mask has
-    CHECK(scanFaces(grey, sparse, floor, nullptr, *accepting).empty());
-    // Haar's eye cascade does not take the drawn blobs for eyes: no window, no face.
-    const auto haar = threadEyeClassifier(EyeCheckConfig{});
-    REQUIRE(haar.ok());
-    CHECK(scanFaces(grey, sparse, DetectorConfig{}, nullptr, *haar).empty());
+    DetectorConfig off = config, floor = config, contrasts = config;
+    off.faceCascade.minWindows = 0;
+    floor.faceCascade.skinFloor = 0.5;  // more cheek skin than the sparse mask has
+    contrasts.faceCascade.slack = -1.0;  // no ratio is that far below its bound
+    for (const DetectorConfig& c : {off, floor, contrasts})
+        CHECK(scanFaces(grey, sparse, c, nullptr, {*accepting, *accepting}).empty());
+    // Haar's frontal-face cascade takes the drawing for a face too.
+    const std::vector<Face> haar = scanFaces(grey, sparse, config, nullptr, {*haarEyes, *haarFaces});
+    CHECK(std::any_of(haar.begin(), haar.end(), onEyes));
 }

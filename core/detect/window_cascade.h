@@ -1,12 +1,13 @@
 #pragma once
-// A learned eye check (ours, a deviation from chapter 4; README "Eye classifier"): OpenCV's Haar eye
-// cascade (Debian opencv-data's haarcascade_eye.xml, Viola-Jones stumps on 20 x 20 windows), run only
-// on windows centred near each eye of a hypothesis, at the sizes its eye distance implies. The face
-// check's ratio cues measure brightness relations that nostrils, lids and clutter share with eyes;
-// a classifier trained on eye appearance is evidence of a different kind. It is an eye check, not
-// the face cascade. The cascade is evaluated here, with OpenCV's arithmetic for each window, on four
-// neighbouring windows at a time in vector lanes (cv::CascadeClassifier::detectMultiScale scans whole
-// images: about 1 ms per eye crop, against a few hundred windows needed).
+// A Haar cascade run only on windows around one point of a hypothesis, at the sizes its eye distance
+// implies, in the frame of its eye line (ours, a deviation from chapter 4; README "Eye classifier",
+// "Face cascade route"): Debian opencv-data's haarcascade_eye.xml at each eye of a pair (the eye
+// check) and haarcascade_frontalface_default.xml at the face centre it implies (FaceCascadeConfig).
+// The face check's ratio cues measure brightness relations that nostrils, lids and clutter share
+// with eyes; a classifier trained on eye or face appearance is evidence of a different kind. The
+// cascade is evaluated here, with OpenCV's arithmetic for each window, on four neighbouring windows
+// at a time in vector lanes (cv::CascadeClassifier::detectMultiScale scans whole images: about 1 ms
+// per eye crop and 3-5 ms per face crop, against a few hundred windows needed).
 
 #include "core/detect/config.h"
 #include "core/util/result.h"
@@ -18,11 +19,11 @@
 
 namespace mf::detect {
 
-class EyeClassifier {
+class WindowCascade {
 public:
-    // Loads a stump-based Haar cascade (OpenCV's XML format) from path, or when empty
-    // haarcascade_eye.xml from the Debian opencv-data folders.
-    static Result<EyeClassifier> load(const std::string& path = {});
+    // Loads a stump-based Haar cascade (OpenCV's XML format) from path, or when empty the file
+    // debianName from the Debian opencv-data folders.
+    static Result<WindowCascade> load(const std::string& path, const std::string& debianName);
 
     cv::Size windowSize() const { return window_; }
 
@@ -31,13 +32,14 @@ public:
     // features' offsets into the integral image are prepared once per row stride (prepareOffsets).
     bool acceptsWindow(const cv::Mat& sums, const cv::Mat& squares, cv::Point topLeft);
 
-    // The number of accepted windows of config's sizes (windowMin..windowMax eye distances, steps of
-    // scaleFactor) centred within centreTolerance eye distances of `eye`, on a grid of a tenth of the
-    // window (OpenCV's), in the grey image (CV_8U) of a face with this eye distance (px) and eye-line
-    // direction `along` (unit vector): the image is resampled so that the eye line is horizontal.
-    // Counting stops at `enough` (the checks need a count, not all windows).
-    int windowsAt(const cv::Mat& grey, cv::Point2f eye, cv::Point2f along, double eyeDistance,
-                  const EyeCheckConfig& config, int enough = 1 << 30);
+    // The number of accepted windows of the grid's sizes (windowMin..windowMax eye distances, steps
+    // of scaleFactor) centred within centreTolerance window sides of `point`, on a grid of two pixels
+    // of the cascade's base window (OpenCV's step; a tenth of the eye cascade's), in the grey image
+    // (CV_8U) of a face with this eye distance (px) and eye-line direction `along` (unit vector): the
+    // image is resampled so that the eye line is horizontal. Counting stops at `enough` (the checks
+    // need a count, not all windows).
+    int windowsAt(const cv::Mat& grey, cv::Point2f point, cv::Point2f along, double eyeDistance,
+                  const CascadeWindows& grid, int enough = 1 << 30);
 
     // Where a count of windowsAt stopped: the windows evaluated so far (in windowsAt's order) and how
     // many of them were accepted. Passing it again with a larger `enough` goes on from there instead
@@ -48,8 +50,8 @@ public:
         int accepted = 0;
         bool finished = false;  // every window evaluated
     };
-    int windowsAt(const cv::Mat& grey, cv::Point2f eye, cv::Point2f along, double eyeDistance,
-                  const EyeCheckConfig& config, int enough, WindowCount& count);
+    int windowsAt(const cv::Mat& grey, cv::Point2f point, cv::Point2f along, double eyeDistance,
+                  const CascadeWindows& grid, int enough, WindowCount& count);
 
 private:
     struct Feature {
@@ -126,8 +128,14 @@ private:
     std::vector<int> columns_;
 };
 
-// The classifier for config.cascadePath, loaded once per thread (windowsAt reuses buffers); an
-// error names the file that could not be loaded.
-Result<EyeClassifier*> threadEyeClassifier(const EyeCheckConfig& config);
+inline const std::string kEyeCascade = "haarcascade_eye.xml";
+inline const std::string kFaceCascade = "haarcascade_frontalface_default.xml";
+
+// The path of Debian opencv-data's cascade file `name`, or empty when it is not installed.
+std::string debianCascade(const std::string& name);
+
+// WindowCascade::load(path, debianName), once per thread (windowsAt reuses buffers); an error
+// names the file that could not be loaded.
+Result<WindowCascade*> threadCascade(const std::string& path, const std::string& debianName);
 
 }  // namespace mf::detect

@@ -1,4 +1,4 @@
-#include "core/detect/eye_classifier.h"
+#include "core/detect/window_cascade.h"
 
 #include "core/detect/linear_warp.h"
 
@@ -12,14 +12,6 @@
 namespace mf::detect {
 namespace {
 
-std::string defaultCascade() {
-    for (const char* dir : {"/usr/share/opencv4/haarcascades", "/usr/share/opencv/haarcascades"}) {
-        const std::string candidate = std::string(dir) + "/haarcascade_eye.xml";
-        if (std::filesystem::exists(candidate)) return candidate;
-    }
-    return {};
-}
-
 // The sum of a rectangle from an integral image, at the window's offset.
 template <class T>
 double rectSum(const cv::Mat& integral, cv::Point at, const cv::Rect& r) {
@@ -29,7 +21,7 @@ double rectSum(const cv::Mat& integral, cv::Point at, const cv::Rect& r) {
 }
 
 // The stages' arithmetic on one window (acceptsWindow) or on a batch of windows side by side
-// (windowsAt), one lane each: EyeClassifier::stagesAccept runs the same float and double operations
+// (windowsAt), one lane each: WindowCascade::stagesAccept runs the same float and double operations
 // in the same order on either, so a lane decides exactly as the single window does. (Vectors of
 // GCC's extension: plain SSE2 on x86-64, no target flags; no FMA contraction without FMA flags.)
 struct OneWindow {
@@ -86,13 +78,20 @@ static_assert(kBatch == 4, "WindowBatch::Doubles holds two pairs");
 
 }  // namespace
 
-Result<EyeClassifier> EyeClassifier::load(const std::string& path) {
-    const std::string file = path.empty() ? defaultCascade() : path;
+std::string debianCascade(const std::string& name) {
+    for (const char* dir : {"/usr/share/opencv4/haarcascades", "/usr/share/opencv/haarcascades"}) {
+        const std::string candidate = std::string(dir) + "/" + name;
+        if (std::filesystem::exists(candidate)) return candidate;
+    }
+    return {};
+}
+
+Result<WindowCascade> WindowCascade::load(const std::string& path, const std::string& debianName) {
+    const std::string file = path.empty() ? debianCascade(debianName) : path;
     if (file.empty())
-        return Error{"haarcascade_eye.xml (the detector's eye check) not found in /usr/share/opencv4/haarcascades "
-                     "(install Debian's opencv-data)"};
-    const auto fail = [&](const std::string& why) { return Error{"eye cascade '" + file + "': " + why}; };
-    EyeClassifier c;
+        return Error{debianName + " not found in /usr/share/opencv4/haarcascades (install Debian's opencv-data)"};
+    const auto fail = [&](const std::string& why) { return Error{"cascade '" + file + "': " + why}; };
+    WindowCascade c;
     try {
         cv::FileStorage fs(file, cv::FileStorage::READ);
         if (!fs.isOpened()) return fail("cannot be read");
@@ -130,7 +129,7 @@ Result<EyeClassifier> EyeClassifier::load(const std::string& path) {
     return c;
 }
 
-const std::vector<EyeClassifier::StumpOffsets>& EyeClassifier::prepareOffsets(Offsets& table,
+const std::vector<WindowCascade::StumpOffsets>& WindowCascade::prepareOffsets(Offsets& table,
                                                                               const Layout& layout) const {
     if (table.layout == layout && table.stumps.size() == stumps_.size()) return table.stumps;
     table.layout = layout;
@@ -155,9 +154,9 @@ const std::vector<EyeClassifier::StumpOffsets>& EyeClassifier::prepareOffsets(Of
     return table.stumps;
 }
 
-float EyeClassifier::normalisation(double sum, double squares) const {
+float WindowCascade::normalisation(double sum, double squares) const {
     // OpenCV's HaarEvaluator: features are normalised by the grey-level spread of the window's inner
-    // rectangle, and a window too flat to hold an eye is rejected outright.
+    // rectangle, and a window too flat to hold an eye or a face is rejected outright.
     const double area = inner().area();
     const double spread = area * squares - sum * sum;
     if (spread <= 0.0 || area >= 0.1 * std::sqrt(spread)) return 0.f;
@@ -165,7 +164,7 @@ float EyeClassifier::normalisation(double sum, double squares) const {
 }
 
 template <class Lanes>
-typename Lanes::Mask EyeClassifier::stagesAccept(const std::vector<StumpOffsets>& offsets, const int* origin,
+typename Lanes::Mask WindowCascade::stagesAccept(const std::vector<StumpOffsets>& offsets, const int* origin,
                                                  typename Lanes::Floats norm, typename Lanes::Mask alive,
                                                  size_t& stage) const {
     // Sums in int are exact (a crop's integral stays far below 2^31), as the double sums they replace.
@@ -186,7 +185,7 @@ typename Lanes::Mask EyeClassifier::stagesAccept(const std::vector<StumpOffsets>
     return alive;
 }
 
-bool EyeClassifier::acceptsWindow(const cv::Mat& sums, const cv::Mat& squares, cv::Point at) {
+bool WindowCascade::acceptsWindow(const cv::Mat& sums, const cv::Mat& squares, cv::Point at) {
     const float norm = normalisation(rectSum<int>(sums, at, inner()), rectSum<double>(squares, at, inner()));
     if (norm == 0.f) return false;
     const std::vector<StumpOffsets>& offsets = prepareOffsets(rowOffsets_, {sums.step1(), 0});
@@ -194,7 +193,7 @@ bool EyeClassifier::acceptsWindow(const cv::Mat& sums, const cv::Mat& squares, c
     return stagesAccept<OneWindow>(offsets, sums.ptr<int>(at.y) + at.x, norm, true, stage);
 }
 
-unsigned EyeClassifier::batchAccepts(int x, int y, int lanes) {
+unsigned WindowCascade::batchAccepts(int x, int y, int lanes) {
     const int* origin = columns_.data() + batchOffsets_.layout.at(x, y);  // window i's entry: origin + i
     WindowBatch::Floats norm{};
     WindowBatch::Mask alive{};  // the lanes past `lanes` stay off, whatever their sums hold
@@ -214,7 +213,7 @@ unsigned EyeClassifier::batchAccepts(int x, int y, int lanes) {
     return bits;
 }
 
-void EyeClassifier::integrate() {
+void WindowCascade::integrate() {
     const int width = crop_.cols + 1, height = crop_.rows + 1;
     const int odd = (width + 2 * kBatch - 1) / 2;  // past the even columns a batch's last window reads
     const Layout layout{2 * static_cast<size_t>(odd), odd};
@@ -242,18 +241,18 @@ void EyeClassifier::integrate() {
     }
 }
 
-int EyeClassifier::windowsAt(const cv::Mat& grey, cv::Point2f eye, cv::Point2f along, double eyeDistance,
-                             const EyeCheckConfig& config, int enough) {
+int WindowCascade::windowsAt(const cv::Mat& grey, cv::Point2f point, cv::Point2f along, double eyeDistance,
+                             const CascadeWindows& grid, int enough) {
     WindowCount count;
-    return windowsAt(grey, eye, along, eyeDistance, config, enough, count);
+    return windowsAt(grey, point, along, eyeDistance, grid, enough, count);
 }
 
-int EyeClassifier::windowsAt(const cv::Mat& grey, cv::Point2f eye, cv::Point2f along, double eyeDistance,
-                             const EyeCheckConfig& config, int enough, WindowCount& count) {
+int WindowCascade::windowsAt(const cv::Mat& grey, cv::Point2f point, cv::Point2f along, double eyeDistance,
+                             const CascadeWindows& grid, int enough, WindowCount& count) {
     if (count.finished || count.accepted >= enough) return count.accepted;
     const double base = window_.width;
-    const double step = std::max(1.05, config.scaleFactor);
-    const int reach = static_cast<int>(std::floor(config.centreTolerance * base));
+    const double step = std::max(1.05, grid.scaleFactor);
+    const int reach = static_cast<int>(std::floor(grid.centreTolerance * base));
     const auto centred = [reach](int x, int y) {
         return (x - reach) * (x - reach) + (y - reach) * (y - reach) <= reach * reach;
     };
@@ -261,7 +260,7 @@ int EyeClassifier::windowsAt(const cv::Mat& grey, cv::Point2f eye, cv::Point2f a
     for (int y = 0; y <= 2 * reach; y += 2)
         for (int x = 0; x <= 2 * reach; x += 2) perSize += centred(x, y);
     int index = 0;  // of the window in windowsAt's order, over all sizes
-    for (double size = config.windowMin; size <= config.windowMax + 1e-9; size *= step, index += perSize) {
+    for (double size = grid.windowMin; size <= grid.windowMax + 1e-9; size *= step, index += perSize) {
         if (index + perSize <= count.evaluated) continue;  // evaluated by an earlier call: no crop needed
         // A crop in which a window of `size` eye distances is the cascade's base window, holding every
         // window centred within the tolerance; one crop pixel steps e along the eye line, n across it.
@@ -269,7 +268,7 @@ int EyeClassifier::windowsAt(const cv::Mat& grey, cv::Point2f eye, cv::Point2f a
         const cv::Size side(window_.width + 2 * reach, window_.height + 2 * reach);
         const cv::Point2d e = cv::Point2d(along) * pixel, n(-e.y, e.x);
         const cv::Point2d c(0.5 * side.width, 0.5 * side.height);
-        const cv::Matx23d toImage(e.x, n.x, eye.x - c.x * e.x - c.y * n.x, e.y, n.y, eye.y - c.x * e.y - c.y * n.y);
+        const cv::Matx23d toImage(e.x, n.x, point.x - c.x * e.x - c.y * n.x, e.y, n.y, point.y - c.x * e.y - c.y * n.y);
         warpLinear(grey, crop_, toImage, side);
         integrate();
         int window = index;
@@ -292,13 +291,14 @@ int EyeClassifier::windowsAt(const cv::Mat& grey, cv::Point2f eye, cv::Point2f a
     return count.accepted;
 }
 
-Result<EyeClassifier*> threadEyeClassifier(const EyeCheckConfig& config) {
-    thread_local std::map<std::string, std::unique_ptr<EyeClassifier>> loaded;
-    auto it = loaded.find(config.cascadePath);
+Result<WindowCascade*> threadCascade(const std::string& path, const std::string& debianName) {
+    thread_local std::map<std::pair<std::string, std::string>, std::unique_ptr<WindowCascade>> loaded;
+    const std::pair key(path, debianName);
+    auto it = loaded.find(key);
     if (it == loaded.end()) {
-        Result<EyeClassifier> classifier = EyeClassifier::load(config.cascadePath);
-        if (!classifier) return classifier.error();
-        it = loaded.emplace(config.cascadePath, std::make_unique<EyeClassifier>(std::move(*classifier))).first;
+        Result<WindowCascade> cascade = WindowCascade::load(path, debianName);
+        if (!cascade) return cascade.error();
+        it = loaded.emplace(key, std::make_unique<WindowCascade>(std::move(*cascade))).first;
     }
     return it->second.get();
 }
