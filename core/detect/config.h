@@ -190,13 +190,15 @@ struct EyeCheckConfig {
     int supportWindows = 4;
 };
 
-// The face-cascade route (ours, eleventh round; README "Face cascade route", window_cascade.h):
-// OpenCV's frontal-face cascade on windows around the face centre a pair implies, in the frame of its
-// eye line, so that a tilted face is upright for it. A pair that the face check and the eye check do
-// not accept (too little skin in coloured light or for Table 4.1, contrasts missed narrowly, eyes
-// closed or looking down for the eye cascade) is accepted when at least minWindows face windows are,
-// its cheeks are at least skinFloor skin and its contrasts pass within slack; its eye support is
-// measured as any accepted pair's. Needs the eye check (0 windows = off).
+// The face cascade (ours, eleventh round; README "Face cascade", window_cascade.h): OpenCV's
+// frontal-face cascade on windows around the face centre a pair implies, in the frame of its eye line,
+// so that a tilted face is upright for it. Route: a pair that the face check and the eye check do not
+// accept (too little skin in coloured light or for Table 4.1, contrasts missed narrowly, eyes closed
+// or looking down for the eye cascade) is accepted when at least minWindows face windows are, its
+// cheeks are at least skinFloor skin and its contrasts pass within slack; its eye support is measured
+// as any accepted pair's (0 windows = off). Veto: a pair the checks accept whose eye support is under
+// vetoSupport (one eye confirmed only; unmeasured counts as none) needs at least one face window
+// (0 = off). Both need the eye check.
 struct FaceCascadeConfig {
     std::string cascadePath;  // empty: haarcascade_frontalface_default.xml from Debian's opencv-data
     // The cascade's 24 px window holds a face about 2.8 eye distances wide whose centre is 0.45 eye
@@ -206,6 +208,7 @@ struct FaceCascadeConfig {
     int minWindows = 3;
     double skinFloor = 0.1;
     double slack = 0.1;
+    int vetoSupport = 1;
 };
 
 // The image-adaptive skin model (ours, sixth round; skin_model.h): a CbCr Gaussian fitted to the

@@ -83,7 +83,7 @@ Result<std::vector<Face>> detectFaces(const cv::Mat& bgr, const DetectorConfig& 
             Result<WindowCascade*> eyes = threadCascade(config.eyeCheck.cascadePath, kEyeCascade);
             if (!eyes) return eyes.error();
             cascades.eyes = *eyes;
-            if (config.faceCascade.minWindows > 0) {
+            if (config.faceCascade.minWindows > 0 || config.faceCascade.vetoSupport > 0) {
                 Result<WindowCascade*> faces = threadCascade(config.faceCascade.cascadePath, kFaceCascade);
                 if (!faces) return faces.error();
                 cascades.faces = *faces;

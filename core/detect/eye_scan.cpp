@@ -232,14 +232,15 @@ bool faceCascadeRoute(const DetectorConfig& config, const Cascades& cascades) {
 }
 
 // Accepted face-cascade windows at the face centre the pair implies (FaceCascadeConfig), counted up to
-// minWindows.
-int faceWindows(const Face& face, const cv::Mat& grey, const FaceCascadeConfig& route, WindowCascade& cascade) {
+// `enough`.
+int faceWindows(const Face& face, const cv::Mat& grey, const FaceCascadeConfig& route, WindowCascade& cascade,
+                int enough) {
     const cv::Point2f axis = face.rightEye - face.leftEye;
     const double distance = cv::norm(axis);
     const cv::Point2f along = axis * static_cast<float>(1.0 / distance), down(-along.y, along.x);
     const cv::Point2f centre =
         0.5f * (face.leftEye + face.rightEye) + down * static_cast<float>(route.centreBelow * distance);
-    return cascade.windowsAt(grey, centre, along, distance, route.windows, route.minWindows);
+    return cascade.windowsAt(grey, centre, along, distance, route.windows, enough);
 }
 
 // The face check, and with the eye cascade the learned eye check's veto (EyeCheckConfig): one eye
@@ -269,20 +270,29 @@ bool acceptByFaceCascade(const FaceEvidence& e, Face& face, const cv::Mat& grey,
     const FaceCascadeConfig& route = config.faceCascade;
     if (!faceCascadeRoute(config, cascades) || e.cheekSkin < route.skinFloor ||
         !hasFaceContrasts(e, config.scan, route.slack) ||
-        faceWindows(face, grey, route, *cascades.faces) < route.minWindows)
+        faceWindows(face, grey, route, *cascades.faces, route.minWindows) < route.minWindows)
         return false;
     const int support = config.eyeCheck.supportWindows;
     if (support > 0) face.eyeSupport = EyeWindows(face, grey, config.eyeCheck, *cascades.eyes).support(support);
     return true;
 }
 
-// The eye-and-cheek area inside the image and rule 5 where the scan uses it, then the checks, then the
-// face-cascade route. `face` is in grey's pixels.
+// The face cascade's veto (FaceCascadeConfig::vetoSupport) on a pair the checks accepted: with one eye
+// confirmed only, the face needs a face window too.
+bool passesFaceVeto(const Face& face, const cv::Mat& grey, const DetectorConfig& config, const Cascades& cascades) {
+    const FaceCascadeConfig& veto = config.faceCascade;
+    return !cascades.eyes || !cascades.faces || veto.vetoSupport <= 0 || face.eyeSupport >= veto.vetoSupport ||
+           faceWindows(face, grey, veto, *cascades.faces, 1) >= 1;
+}
+
+// The eye-and-cheek area inside the image and rule 5 where the scan uses it, then the checks and the face
+// cascade's veto, or else the face-cascade route. `face` is in grey's pixels.
 bool acceptPair(const FaceEvidence& e, Face& face, const cv::Mat& grey, const DetectorConfig& config,
                 const Cascades& cascades, bool strict, bool strictLeft) {
     if (!e.inside || e.correlation <= config.scan.minCorrelation) return false;
-    return acceptByChecks(e, face, grey, config, cascades.eyes, strict, strictLeft) ||
-           acceptByFaceCascade(e, face, grey, config, cascades);
+    if (acceptByChecks(e, face, grey, config, cascades.eyes, strict, strictLeft))
+        return passesFaceVeto(face, grey, config, cascades);
+    return acceptByFaceCascade(e, face, grey, config, cascades);
 }
 
 }  // namespace

@@ -171,14 +171,15 @@ TEST_CASE("scanFaces measures the eye support of accepted pairs when it has the 
 
 namespace {
 
-// A stump cascade in OpenCV's format that accepts every window that is not flat: one stage, one
-// stump whose leaves both exceed the stage threshold.
-void writeAcceptingCascade(const std::string& path) {
+// A stump cascade in OpenCV's format that accepts every window that is not flat (`accept`) or none:
+// one stage, one stump whose leaves both exceed the stage threshold or both fall short of it.
+void writeCascade(const std::string& path, bool accept = true) {
+    const std::string leaf = accept ? "1." : "-1.";
     std::ofstream(path) << R"(<?xml version="1.0"?>
 <opencv_storage><cascade>
   <stageType>BOOST</stageType><featureType>HAAR</featureType><height>20</height><width>20</width>
   <stages><_><maxWeakCount>1</maxWeakCount><stageThreshold>0.</stageThreshold><weakClassifiers>
-    <_><internalNodes>0 -1 0 0.</internalNodes><leafValues>1. 1.</leafValues></_></weakClassifiers></_></stages>
+    <_><internalNodes>0 -1 0 0.</internalNodes><leafValues>)" << leaf << " " << leaf << R"(</leafValues></_></weakClassifiers></_></stages>
   <features><_><rects><_>0 0 20 20 -1.</_><_>0 0 10 20 2.</_></rects><tilted>0</tilted></_></features>
 </cascade></opencv_storage>
 )";
@@ -199,7 +200,7 @@ TEST_CASE("scanFaces: the face-cascade route accepts pairs the checks reject, wi
 
     const mf::test::ScratchDir dir("mimicface-detect-scan");
     const std::string acceptingPath = dir.file("accepting.xml");
-    writeAcceptingCascade(acceptingPath);
+    writeCascade(acceptingPath);
     const auto accepting = threadCascade(acceptingPath, kEyeCascade);
     const auto haarEyes = threadCascade({}, kEyeCascade), haarFaces = threadCascade({}, kFaceCascade);
     REQUIRE((accepting.ok() && haarEyes.ok() && haarFaces.ok()));
@@ -226,4 +227,31 @@ TEST_CASE("scanFaces: the face-cascade route accepts pairs the checks reject, wi
     // Haar's frontal-face cascade takes the drawing for a face too.
     const std::vector<Face> haar = scanFaces(grey, sparse, config, nullptr, {*haarEyes, *haarFaces});
     CHECK(std::any_of(haar.begin(), haar.end(), onEyes));
+}
+
+TEST_CASE("scanFaces: the face cascade's veto drops pairs with too little eye support and no face window",
+          "[detect][scan]") {
+    const test::SyntheticFace face = test::makeSyntheticFace();
+    cv::Mat grey, skin(face.image.size(), CV_8U, cv::Scalar(0));
+    cv::ellipse(skin, {150, 160}, {60, 80}, 0, 0, 360, 255, cv::FILLED);
+    cv::cvtColor(face.image, grey, cv::COLOR_BGR2GRAY);
+    const mf::test::ScratchDir dir("mimicface-detect-veto");
+    writeCascade(dir.file("accepting.xml"));
+    writeCascade(dir.file("rejecting.xml"), false);
+    const auto accepting = threadCascade(dir.file("accepting.xml"), kEyeCascade);
+    const auto rejecting = threadCascade(dir.file("rejecting.xml"), kFaceCascade);
+    REQUIRE((accepting.ok() && rejecting.ok()));
+    const auto onEyes = [&](const std::vector<Face>& faces) {
+        return std::any_of(faces.begin(), faces.end(), [&](const Face& f) { return onTheEyes(f, face.leftEye, face.rightEye); });
+    };
+
+    // Both eyes confirmed (support 4, the default veto's 1 and more): the face windows are not asked.
+    DetectorConfig config;
+    CHECK(onEyes(scanFaces(grey, skin, config, nullptr, {*accepting, *rejecting})));
+    // A veto above any support asks every pair for a face window: none, no face; some, the face.
+    config.faceCascade.vetoSupport = config.eyeCheck.supportWindows + 1;
+    CHECK(scanFaces(grey, skin, config, nullptr, {*accepting, *rejecting}).empty());
+    CHECK(onEyes(scanFaces(grey, skin, config, nullptr, {*accepting, *accepting})));
+    config.faceCascade.vetoSupport = 0;  // off
+    CHECK(onEyes(scanFaces(grey, skin, config, nullptr, {*accepting, *rejecting})));
 }
