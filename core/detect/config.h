@@ -60,7 +60,9 @@ struct EyeConfig {
     double minAreaSimilarity = 0.25;  // rule 3: smaller / larger block area (ours)
     double minDistance = 0.25;     // rule 4: eye distance in [1/4, 1/2] of the face width
     double maxDistance = 0.5;
-    double maxTiltDegrees = 25.0;  // ours: the eye line of an upright-ish face (30 tried: +3 FP, -1 hit)
+    // Ours: the eye line of an upright-ish face. 25 until the eleventh round; with the face cascade's
+    // veto, 35 finds more tilted heads on the second photo set for a few more false positives (README).
+    double maxTiltDegrees = 35.0;
     double patchRadiusFraction = 0.12;  // rule 5: patch radius 20 px, scaled: fraction of width
     double minCorrelation = 0.5;   // rule 5, eq. 4.9
     bool mirrorSecondEye = true;   // compare one eye with the mirror image of the other (ours)

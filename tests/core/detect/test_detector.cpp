@@ -23,12 +23,20 @@ TEST_CASE("a skin ellipse with two dark eyes is detected with its eyes", "[detec
 }
 
 TEST_CASE("a tilted synthetic face gives the tilt of its eye line", "[detect][detector]") {
-    const test::SyntheticFace face = test::makeSyntheticFace(20.0);  // anticlockwise on screen
-    const auto faces = detectFaces(face.image);
-    REQUIRE(faces.ok());
-    REQUIRE(faces->size() == 1);
-    CHECK(faces->front().tiltDegrees == Approx(-20.0).margin(3.0));
-    CHECK(cv::norm(faces->front().leftEye - face.leftEye) < 3.0);
+    for (double degrees : {20.0, 30.0}) {
+        INFO(degrees << " degrees");
+        const test::SyntheticFace face = test::makeSyntheticFace(degrees);  // anticlockwise on screen
+        const auto faces = detectFaces(face.image);
+        REQUIRE(faces.ok());
+        REQUIRE(faces->size() == 1);
+        CHECK(faces->front().tiltDegrees == Approx(-degrees).margin(3.0));
+        CHECK(cv::norm(faces->front().leftEye - face.leftEye) < 3.0);
+    }
+    // Beyond the bound (EyeConfig::maxTiltDegrees) the eye line is no upright face's.
+    const test::SyntheticFace steep = test::makeSyntheticFace(45.0);
+    const auto none = detectFaces(steep.image);
+    REQUIRE(none.ok());
+    CHECK(none->empty());
 }
 
 TEST_CASE("a skin-coloured bar is rejected by the aspect rule", "[detect][detector]") {

@@ -56,8 +56,8 @@ TEST_CASE("faces-dev: detection figures against the Haar baseline", "[detect][de
     CHECK(mine.faces == 28);
     // Measured at the default pyramid: 26/28 hits, 0 false positives (README, eighth round: the strict
     // binarisation with both eyes confirmed; 23/3 before; the mean over 16 pyramid phases, which the
-    // README judges by, went from 21.44/2.5 to 23.0/1.94, and to 23.75/0.81 with the eleventh round's
-    // face cascade). The detection-rate target (>= 86.15 % and >= Haar's 24, i.e. 25) and the
+    // README judges by, went from 21.44/2.5 to 23.0/1.94, and to 23.62/1.19 with the eleventh round's
+    // face cascade and eye-line tilt). The detection-rate target (>= 86.15 % and >= Haar's 24, i.e. 25) and the
     // false-positive target (<= Haar's 3) are met at this pyramid.
     CHECK(mine.hits >= 25);
     CHECK(mine.falsePositives <= 1);
@@ -72,11 +72,11 @@ TEST_CASE("faces-extra: detection figures on the second set against the Haar bas
                  << viola.faces << " FP " << viola.falsePositives);
     CHECK(mine.images == 7);
     CHECK(mine.faces == 24);
-    // Measured at the default pyramid (eleventh round, with the face cascade's route and veto): 17/24
-    // hits, 2 false positives (13/6 in the tenth round); Haar 18/24 with 20. The detection-rate target
-    // is not met here.
-    CHECK(mine.hits >= 16);
-    CHECK(mine.falsePositives <= 3);
+    // Measured at the default pyramid (eleventh round: the face cascade's route and veto, tilt up to
+    // 35 degrees): 18/24 hits, 3 false positives (13/6 in the tenth round); Haar 18/24 with 20. The
+    // 86.15 % detection-rate target is not met here.
+    CHECK(mine.hits >= 17);
+    CHECK(mine.falsePositives <= 4);
     CHECK(viola.hits == 18);
     CHECK(viola.falsePositives == 20);
 }
