@@ -171,7 +171,7 @@ struct CascadeWindows {
     double centreTolerance = 0.5;
 };
 
-// The learned eye check (ours, a deviation from chapter 4; README "Eye classifier", window_cascade.h):
+// The learned eye check (ours, a deviation from chapter 4; README "Eye check", window_cascade.h):
 // OpenCV's Haar eye cascade, evaluated only on windows centred near each eye of a pair.
 struct EyeCheckConfig {
     bool enabled = true;
@@ -192,15 +192,15 @@ struct EyeCheckConfig {
     int supportWindows = 4;
 };
 
-// The face cascade (ours, eleventh round; README "Face cascade", window_cascade.h): OpenCV's
-// frontal-face cascade on windows around the face centre a pair implies, in the frame of its eye line,
-// so that a tilted face is upright for it. Route: a pair that the face check and the eye check do not
-// accept (too little skin in coloured light or for Table 4.1, contrasts missed narrowly, eyes closed
-// or looking down for the eye cascade) is accepted when at least minWindows face windows are, its
-// cheeks are at least skinFloor skin and its contrasts pass within slack; its eye support is measured
-// as any accepted pair's (0 windows = off). Veto: a pair the checks accept whose eye support is under
-// vetoSupport (one eye confirmed only; unmeasured counts as none) needs at least one face window
-// (0 = off). Both need the eye check.
+// The face cascade (ours, eleventh round; README "Face cascade: route" and "... veto", window_cascade.h):
+// OpenCV's frontal-face cascade on windows around the face centre a pair implies, in the frame of its
+// eye line, so that a tilted face is upright for it. Route: a pair that the face check and the eye
+// check do not accept (too little skin in coloured light or for Table 4.1, contrasts missed narrowly,
+// eyes closed or looking down for the eye cascade) is accepted when at least minWindows face windows
+// are, its cheeks are at least skinFloor skin and its contrasts pass within slack; its eye support is
+// measured as any accepted pair's (0 windows = off). Veto: a pair the checks accept whose eye support
+// is under vetoSupport (one eye confirmed only; unmeasured counts as none) needs at least one face
+// window (0 = off). Both need the eye check.
 struct FaceCascadeConfig {
     std::string cascadePath;  // empty: haarcascade_frontalface_default.xml from Debian's opencv-data
     // The cascade's 24 px window holds a face about 2.8 eye distances wide whose centre is 0.45 eye

@@ -312,9 +312,8 @@ std::vector<Face> scanFaces(const cv::Mat& grey, const cv::Mat& skin, const Dete
     const bool strict = cascades.eyes && scan.strictRelativeValley > 0.0 && config.eyeCheck.strictWindows > 0;
     // The least cheek skin with which a pair can be accepted: pairs with less are not measured further
     // (with debug output, every pair is).
-    const double skinFloor = debug ? 0.0
-                             : faceCascadeRoute(config, cascades) ? std::min(config.faceCascade.skinFloor, scan.minCheekSkin)
-                                                                  : scan.minCheekSkin;
+    const double routeFloor = std::min(config.faceCascade.skinFloor, scan.minCheekSkin);
+    const double skinFloor = debug ? 0.0 : faceCascadeRoute(config, cascades) ? routeFloor : scan.minCheekSkin;
     for (double faceWidth = std::max(4.0, scan.minFaceWidth); faceWidth <= largest; faceWidth *= step) {
         const double scale = width / faceWidth;
         // The size cv::resize computes for these factors, so that it writes into the views.

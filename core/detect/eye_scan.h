@@ -25,13 +25,14 @@ struct ScanDebug {
 // The cascades of the learned checks (window_cascade.h); null: that check is off.
 struct Cascades {
     WindowCascade* eyes = nullptr;   // the eye check (EyeCheckConfig)
-    WindowCascade* faces = nullptr;  // the face-cascade route (FaceCascadeConfig; needs `eyes`)
+    WindowCascade* faces = nullptr;  // the face cascade's route and veto (FaceCascadeConfig; needs `eyes`)
 };
 
 // Faces in the grey image (CV_8U) with its skin mask (same size), before duplicate removal;
 // score = faceScore. With the eye cascade, a pair must also pass the learned eye check
 // (config.eyeCheck's veto), and each face carries its eyeSupport for the ranking; with the face
-// cascade too, pairs the checks reject may be accepted by the face-cascade route.
+// cascade too, pairs with one eye confirmed only need a face window, and pairs the checks reject may
+// be accepted by the face-cascade route.
 std::vector<Face> scanFaces(const cv::Mat& grey, const cv::Mat& skin, const DetectorConfig& config,
                             ScanDebug* debug = nullptr, const Cascades& cascades = {});
 

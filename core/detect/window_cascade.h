@@ -1,7 +1,7 @@
 #pragma once
 // A Haar cascade run only on windows around one point of a hypothesis, at the sizes its eye distance
-// implies, in the frame of its eye line (ours, a deviation from chapter 4; README "Eye classifier",
-// "Face cascade route"): Debian opencv-data's haarcascade_eye.xml at each eye of a pair (the eye
+// implies, in the frame of its eye line (ours, a deviation from chapter 4; README "Eye check", "Face
+// cascade: route", "Face cascade: veto"): Debian opencv-data's haarcascade_eye.xml at each eye of a pair (the eye
 // check) and haarcascade_frontalface_default.xml at the face centre it implies (FaceCascadeConfig).
 // The face check's ratio cues measure brightness relations that nostrils, lids and clutter share
 // with eyes; a classifier trained on eye or face appearance is evidence of a different kind. The

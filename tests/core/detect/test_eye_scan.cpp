@@ -66,6 +66,13 @@ cv::Mat browFace(cv::Mat& skin) {
     return grey;
 }
 
+// The synthetic face's grey image and its skin mask: the drawn ellipse.
+void greyAndSkin(const test::SyntheticFace& face, cv::Mat& grey, cv::Mat& skin) {
+    cv::cvtColor(face.image, grey, cv::COLOR_BGR2GRAY);
+    skin = cv::Mat::zeros(face.image.size(), CV_8U);
+    cv::ellipse(skin, {150, 160}, {60, 80}, 0, 0, 360, 255, cv::FILLED);
+}
+
 bool onTheEyes(const Face& f, cv::Point2f left, cv::Point2f right) {
     return cv::norm(f.leftEye - left) < 3.0 && cv::norm(f.rightEye - right) < 3.0;
 }
@@ -151,9 +158,8 @@ TEST_CASE("scanFaces finds nothing without skin", "[detect][scan]") {
 
 TEST_CASE("scanFaces measures the eye support of accepted pairs when it has the eye classifier", "[detect][scan]") {
     const test::SyntheticFace face = test::makeSyntheticFace();
-    cv::Mat grey, skin(face.image.size(), CV_8U, cv::Scalar(0));
-    cv::ellipse(skin, {150, 160}, {60, 80}, 0, 0, 360, 255, cv::FILLED);
-    cv::cvtColor(face.image, grey, cv::COLOR_BGR2GRAY);
+    cv::Mat grey, skin;
+    greyAndSkin(face, grey, skin);
     DetectorConfig config;
     const std::vector<Face> unchecked = scanFaces(grey, skin, config);
     REQUIRE_FALSE(unchecked.empty());
@@ -190,9 +196,8 @@ void writeCascade(const std::string& path, bool accept = true) {
 TEST_CASE("scanFaces: the face-cascade route accepts pairs the checks reject, with some cheek skin and near contrasts",
           "[detect][scan]") {
     const test::SyntheticFace face = test::makeSyntheticFace();
-    cv::Mat grey, skin(face.image.size(), CV_8U, cv::Scalar(0));
-    cv::ellipse(skin, {150, 160}, {60, 80}, 0, 0, 360, 255, cv::FILLED);
-    cv::cvtColor(face.image, grey, cv::COLOR_BGR2GRAY);
+    cv::Mat grey, skin;
+    greyAndSkin(face, grey, skin);
     // Every third column of the face is skin: a third of its cheeks and bridge, short of the face check's 0.6.
     cv::Mat sparse = cv::Mat::zeros(skin.size(), CV_8U);
     for (int x = 0; x < skin.cols; x += 3) skin.col(x).copyTo(sparse.col(x));
@@ -232,9 +237,8 @@ TEST_CASE("scanFaces: the face-cascade route accepts pairs the checks reject, wi
 TEST_CASE("scanFaces: the face cascade's veto drops pairs with too little eye support and no face window",
           "[detect][scan]") {
     const test::SyntheticFace face = test::makeSyntheticFace();
-    cv::Mat grey, skin(face.image.size(), CV_8U, cv::Scalar(0));
-    cv::ellipse(skin, {150, 160}, {60, 80}, 0, 0, 360, 255, cv::FILLED);
-    cv::cvtColor(face.image, grey, cv::COLOR_BGR2GRAY);
+    cv::Mat grey, skin;
+    greyAndSkin(face, grey, skin);
     const mf::test::ScratchDir dir("mimicface-detect-veto");
     writeCascade(dir.file("accepting.xml"));
     writeCascade(dir.file("rejecting.xml"), false);
