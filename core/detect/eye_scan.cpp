@@ -11,6 +11,7 @@
 #include <cmath>
 #include <iterator>
 #include <numbers>
+#include <optional>
 
 namespace mf::detect {
 namespace {
@@ -213,10 +214,8 @@ private:
 // and passed the face check: both eyes confirmed (EyeCheckConfig::strictWindows). Most such pairs fail
 // it, so the eye of the strict block (the likelier to fail) is classified first, each eye only up to the
 // count needed, and the support (up to supportWindows, as for any accepted pair) only once accepted.
-bool acceptStrictPair(Face& face, const cv::Mat& grey, const EyeCheckConfig& check, WindowCascade& classifier,
-                      bool leftFirst) {
+bool acceptStrictPair(Face& face, const EyeCheckConfig& check, EyeWindows& windows, bool leftFirst) {
     const int needed = check.strictWindows;
-    EyeWindows windows(face, grey, check, classifier);
     if (needed > 0 && (leftFirst ? windows.left(needed) < needed || windows.right(needed) < needed
                                  : windows.right(needed) < needed || windows.left(needed) < needed))
         return false;
@@ -247,16 +246,16 @@ int faceWindows(const Face& face, const cv::Mat& grey, const FaceCascadeConfig& 
 // confirmed suffices. A `strict` pair (one of its blocks is the strict binarisation's; `strictLeft`: the
 // left one) needs both eyes confirmed. The second eye is only classified when the first does not
 // decide, or for the support of an accepted pair (EyeCheckConfig::supportWindows: windows at the
-// weaker eye), which is stored in `face`.
-bool acceptByChecks(const FaceEvidence& e, Face& face, const cv::Mat& grey, const DetectorConfig& config,
-                    WindowCascade* eyeCascade, bool strict, bool strictLeft) {
+// weaker eye), which is stored in `face`. `eyeWindows`: null without the eye cascade.
+bool acceptByChecks(const FaceEvidence& e, Face& face, const DetectorConfig& config, EyeWindows* eyeWindows,
+                    bool strict, bool strictLeft) {
     const EyeCheckConfig& check = config.eyeCheck;
     if (!fitsSkin(e, config.scan) || !hasFaceContrasts(e, config.scan)) return false;
-    if (!eyeCascade) return true;
-    if (strict) return acceptStrictPair(face, grey, check, *eyeCascade, strictLeft);
+    if (!eyeWindows) return true;
+    EyeWindows& windows = *eyeWindows;
+    if (strict) return acceptStrictPair(face, check, windows, strictLeft);
     const int needed = check.vetoWindows;
     const int enough = std::max(needed, check.supportWindows);  // one count serves the check and the support
-    EyeWindows windows(face, grey, check, *eyeCascade);
     if (needed > 0 && windows.left(enough) < needed && windows.right(enough) < needed) return false;
     if (check.supportWindows > 0) face.eyeSupport = std::min(windows.support(enough), check.supportWindows);
     return true;
@@ -264,16 +263,16 @@ bool acceptByChecks(const FaceEvidence& e, Face& face, const cv::Mat& grey, cons
 
 // The face-cascade route (FaceCascadeConfig) for a pair the checks rejected: some skin on its cheeks,
 // the contrasts within the route's slack, and the face cascade's windows at its face centre; its eye
-// support is measured as any accepted pair's.
+// support is measured as any accepted pair's, going on with the counts the checks left in `windows`.
 bool acceptByFaceCascade(const FaceEvidence& e, Face& face, const cv::Mat& grey, const DetectorConfig& config,
-                         const Cascades& cascades) {
+                         const Cascades& cascades, EyeWindows* windows) {
     const FaceCascadeConfig& route = config.faceCascade;
     if (!faceCascadeRoute(config, cascades) || e.cheekSkin < route.skinFloor ||
         !hasFaceContrasts(e, config.scan, route.slack) ||
         faceWindows(face, grey, route, *cascades.faces, route.minWindows) < route.minWindows)
         return false;
     const int support = config.eyeCheck.supportWindows;
-    if (support > 0) face.eyeSupport = EyeWindows(face, grey, config.eyeCheck, *cascades.eyes).support(support);
+    if (support > 0) face.eyeSupport = windows->support(support);
     return true;
 }
 
@@ -290,9 +289,12 @@ bool passesFaceVeto(const Face& face, const cv::Mat& grey, const DetectorConfig&
 bool acceptPair(const FaceEvidence& e, Face& face, const cv::Mat& grey, const DetectorConfig& config,
                 const Cascades& cascades, bool strict, bool strictLeft) {
     if (!e.inside || e.correlation <= config.scan.minCorrelation) return false;
-    if (acceptByChecks(e, face, grey, config, cascades.eyes, strict, strictLeft))
+    std::optional<EyeWindows> windows;  // one count for the checks and the route
+    if (cascades.eyes) windows.emplace(face, grey, config.eyeCheck, *cascades.eyes);
+    EyeWindows* eyeWindows = windows ? &*windows : nullptr;
+    if (acceptByChecks(e, face, config, eyeWindows, strict, strictLeft))
         return passesFaceVeto(face, grey, config, cascades);
-    return acceptByFaceCascade(e, face, grey, config, cascades);
+    return acceptByFaceCascade(e, face, grey, config, cascades, eyeWindows);
 }
 
 }  // namespace
