@@ -23,7 +23,7 @@ add_library(mimicface_engine STATIC
   vk/check.cpp
 )
 target_include_directories(mimicface_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mimicface_engine PUBLIC mimicface_core Vulkan::Vulkan PRIVATE mimicface_shaders)
+target_link_libraries(mimicface_engine PUBLIC mimicface_model Vulkan::Vulkan PRIVATE mimicface_shaders)
 # Vulkan structures are initialised as `VkXxxInfo info{VK_STRUCTURE_TYPE_XXX};`, the rest zeroed
 # by aggregate initialisation, which -Wextra would flag field by field.
 target_compile_options(mimicface_engine PUBLIC -Wno-missing-field-initializers)

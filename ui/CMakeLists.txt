@@ -20,7 +20,7 @@ add_executable(mimicface
   cmd_eval.cpp
   cmd_fidelity.cpp
 )
-target_link_libraries(mimicface PRIVATE mimicface_core mimicface_engine mimicface_cli)
+target_link_libraries(mimicface PRIVATE mimicface_io mimicface_engine mimicface_cli)
 target_compile_definitions(mimicface PRIVATE MIMICFACE_GENERIC_FACE_ZSM="${PROJECT_SOURCE_DIR}/assets/generic_face.zsm")
 target_compile_definitions(mimicface PRIVATE MIMICFACE_EXPRESSIONS="${PROJECT_SOURCE_DIR}/assets/expressions.zex")
 

@@ -5,7 +5,7 @@
 // as mimicface play renders its frames.
 
 #include "core/io/expression_file.h"
-#include "core/io/livelink_csv.h"
+#include "core/anim/livelink_csv.h"
 #include "core/io/zsm.h"
 #include "core/model/expression_pose.h"
 #include "engine/headless_player.h"

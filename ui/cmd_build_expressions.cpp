@@ -3,8 +3,9 @@
 
 #include "core/io/expression_file.h"
 #include "core/io/landmarks.h"
-#include "core/io/obj_mesh.h"
-#include "core/io/scan_displacements.h"
+#include "core/mesh/obj_mesh.h"
+#include "core/mesh/scan_displacements.h"
+#include "core/util/text_reader.h"
 #include "core/io/zsm.h"
 #include "core/model/generic_expressions.h"
 #include "core/model/generic_face.h"
@@ -36,7 +37,7 @@ Result<ScanDisplacements> shapesFromObjs(const std::string& dir, const SurfaceMo
     for (const auto& path : paths) {
         auto mesh = readObj(path.string());
         if (!mesh) return mesh.error();
-        if (!isExpressionName(path.stem().string()))
+        if (!text::isName(path.stem().string()))
             return Error{path.string() + ": the file name must be an expression name (1 to 64 of A-Z a-z 0-9 _ . -)"};
         meshes.push_back(std::move(*mesh));
     }

@@ -1,9 +1,9 @@
 // mimicface build-generic: the generic face's curve model (and, with a topology file, its surface
 // model) from a real scan, deterministically: the committed assets are this command's output.
 
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "core/io/landmarks.h"
-#include "core/io/obj_mesh.h"
+#include "core/mesh/obj_mesh.h"
 #include "core/io/png_writer.h"
 #include "core/io/zcm.h"
 #include "core/io/zsm.h"

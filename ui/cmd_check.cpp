@@ -1,6 +1,6 @@
 // mimicface check: validates a ZCM curve model or ZSM surface model file.
 
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "core/io/model_text.h"
 #include "core/io/zcm.h"
 #include "core/io/zsm.h"
@@ -31,9 +31,9 @@ Format detectFormat(const std::string& path, const std::string& text) {
     if (ext == "zsm") return Format::Zsm;
     Format format = Format::Unknown;
     bool decided = false;
-    modeltext::scanLines(
+    text::scanLines(
         text,
-        [&](const modeltext::TextLine& line) {
+        [&](const text::TextLine& line) {
             if (!decided) format = line.tag == 'h' ? Format::Zcm : line.tag == 'f' ? Format::Zsm : Format::Unknown;
             decided = true;
         },

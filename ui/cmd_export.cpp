@@ -1,7 +1,7 @@
 // mimicface export: a surface model for other tools, as a triangulated mesh (--obj) or as the
 // exact NURBS for CAD (--step, --iges, --obj-nurbs).
 
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "core/io/cad_export.h"
 #include "core/io/feature_selection.h"
 #include "core/io/iges_writer.h"

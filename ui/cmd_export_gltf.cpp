@@ -1,10 +1,10 @@
 // mimicface export MODEL --gltf OUT.glb: the face for game engines, with its expression units as
-// morph targets and a Live Link capture as a weights animation (core/io/gltf_export.h). Reached
+// morph targets and a Live Link capture as a weights animation (core/anim/gltf_export.h). Reached
 // from `mimicface export` when --gltf is given (ui/cmd_export.cpp), with options of its own.
 
 #include "core/io/expression_file.h"
-#include "core/io/gltf_export.h"
-#include "core/io/livelink_csv.h"
+#include "core/anim/gltf_export.h"
+#include "core/anim/livelink_csv.h"
 #include "core/io/zsm.h"
 #include "ui/cli/args.h"
 #include "ui/commands.h"

@@ -2,8 +2,8 @@
 // modelled region) and how well its surfaces join (G0 gaps, G1 normal jumps along shared
 // boundaries); the measures are core/model/fidelity.h's.
 
-#include "core/io/atomic_file.h"
-#include "core/io/obj_mesh.h"
+#include "core/util/atomic_file.h"
+#include "core/mesh/obj_mesh.h"
 #include "core/io/zsm.h"
 #include "core/model/fidelity.h"
 #include "core/model/scan_cavities.h"

@@ -2,7 +2,7 @@
 // ffmpeg), the expression units blended on the GPU (engine/headless_player.h).
 
 #include "core/io/expression_file.h"
-#include "core/io/livelink_csv.h"
+#include "core/anim/livelink_csv.h"
 #include "core/io/png_writer.h"
 #include "core/io/zsm.h"
 #include "core/model/expression_pose.h"

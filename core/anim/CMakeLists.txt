@@ -1,24 +1,21 @@
-# core/anim: expression animation without Vulkan or a window (issue 7): tracks and timelines,
-# playback state, presets, capture-as-expression, and the Live Link Face CSV importer that fills a
-# timeline (core/io/livelink_csv, a file format, kept with the other readers in core/io).
+# core/anim: expression animation without Vulkan or a window: tracks and timelines, playback
+# state, presets, capture-as-expression, the Live Link Face CSV importer that fills a timeline.
 add_library(mimicface_anim STATIC
   track.cpp
   timeline.cpp
   playback.cpp
   presets.cpp
   capture.cpp
-  ../io/livelink_csv.cpp
+  livelink_csv.cpp
 )
 target_include_directories(mimicface_anim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mimicface_anim PUBLIC mimicface_core)
+target_link_libraries(mimicface_anim PUBLIC mimicface_io)
 
-# The binary glTF 2.0 export (core/io/gltf_export, core/io/welded_mesh) with Debian's tinygltf
-# (libtinygltf-dev: a maintained glTF reader and writer), in a library of its own so that only
-# the export links it.
+# The binary glTF 2.0 export with Debian's tinygltf (libtinygltf-dev: a maintained glTF reader and
+# writer), in a library of its own so that only the export links it.
 find_package(TinyGLTF REQUIRED)
 add_library(mimicface_gltf STATIC
-  ../io/welded_mesh.cpp
-  ../io/gltf_export.cpp
+  gltf_export.cpp
 )
 target_include_directories(mimicface_gltf PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mimicface_gltf PUBLIC mimicface_anim PRIVATE TinyGLTF::TinyGLTF)

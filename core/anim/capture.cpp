@@ -1,6 +1,7 @@
 #include "core/anim/capture.h"
 
 #include "core/io/expression_file.h"
+#include "core/util/text_reader.h"
 #include "core/model/morph.h"
 
 #include <algorithm>
@@ -79,7 +80,7 @@ Status sameShape(const Surface<double>& a, const Surface<double>& b, size_t inde
 
 Result<ExpressionUnit> captureExpression(const SurfaceModel& neutral, const SurfaceModel& posed,
                                          const std::string& name, CaptureReport* report) {
-    if (!isExpressionName(name)) return Error{"expression name '" + name + "' must be 1 to 64 of A-Z a-z 0-9 _ . -"};
+    if (!text::isName(name)) return Error{"expression name '" + name + "' " + text::kNameRule};
     if (Status s = validateSurfaceModel(neutral); !s) return Error{"the neutral model: " + s.message()};
     if (Status s = validateSurfaceModel(posed); !s) return Error{"the posed model: " + s.message()};
     if (neutral.features.size() != posed.features.size())

@@ -1,8 +1,8 @@
 #include "core/anim/presets.h"
 
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "core/io/expression_file.h"
-#include "core/io/model_text.h"
+#include "core/util/text_reader.h"
 #include "core/model/arkit_names.h"
 #include "core/model/expression_pose.h"
 #include "core/util/format.h"
@@ -16,7 +16,6 @@ namespace mf {
 namespace {
 
 constexpr std::string_view kBlanks = " \t\f\v";
-constexpr const char* kNameRule = "must be 1 to 64 of A-Z a-z 0-9 _ . -";
 
 std::string_view trim(std::string_view s) {
     const size_t start = s.find_first_not_of(kBlanks);
@@ -33,7 +32,7 @@ std::optional<double> parseWeight(std::string_view text) {
 }
 
 // One preset line (comments and blank lines already dropped); problems go to `errors`.
-std::optional<Preset> parsePresetLine(std::string_view line, int number, modeltext::ErrorList& errors) {
+std::optional<Preset> parsePresetLine(std::string_view line, int number, text::ErrorList& errors) {
     const size_t colon = line.find(':');
     if (colon == std::string_view::npos) {
         errors.add(number, "expected NAME: UNIT=WEIGHT ..., found no ':'");
@@ -42,8 +41,8 @@ std::optional<Preset> parsePresetLine(std::string_view line, int number, modelte
     Preset preset;
     preset.line = number;
     preset.name = std::string(trim(line.substr(0, colon)));
-    if (!isExpressionName(preset.name)) {
-        errors.add(number, "preset name '" + preset.name + "' " + kNameRule);
+    if (!text::isName(preset.name)) {
+        errors.add(number, "preset name '" + preset.name + "' " + text::kNameRule);
         return std::nullopt;
     }
     std::string_view rest = line.substr(colon + 1);
@@ -63,8 +62,8 @@ std::optional<Preset> parsePresetLine(std::string_view line, int number, modelte
             continue;
         }
         PresetWeight w{std::string(item.substr(0, eq)), 0};
-        if (!isExpressionName(w.unit)) {
-            errors.add(number, "preset '" + preset.name + "': unit name '" + w.unit + "' " + kNameRule);
+        if (!text::isName(w.unit)) {
+            errors.add(number, "preset '" + preset.name + "': unit name '" + w.unit + "' " + text::kNameRule);
             ok = false;
             continue;
         }
@@ -106,7 +105,7 @@ const Preset* PresetLibrary::find(std::string_view name) const {
 }
 
 Result<PresetLibrary> parsePresets(std::string_view text, const std::string& fileName) {
-    modeltext::ErrorList errors(fileName);
+    text::ErrorList errors(fileName);
     PresetLibrary library;
     std::map<std::string, int> names;
     int number = 0;
@@ -150,7 +149,7 @@ Result<PresetLibrary> readPresets(const std::string& path) {
 }
 
 Result<std::string> formatPresets(const PresetLibrary& library) {
-    std::string out = modeltext::commentLines(library.comments);
+    std::string out = text::commentLines(library.comments);
     for (const Preset& p : library.presets) {
         std::string line = p.name + ":";
         for (const PresetWeight& w : p.weights) line += " " + w.unit + "=" + formatNumber(w.weight);
@@ -169,7 +168,7 @@ Status writePresets(const std::string& path, const PresetLibrary& library) {
 }
 
 Status checkPresets(const PresetLibrary& library, const ExpressionSet& set, const std::string& fileName) {
-    modeltext::ErrorList errors(fileName);
+    text::ErrorList errors(fileName);
     for (const Preset& p : library.presets)
         for (const PresetWeight& w : p.weights)
             if (resolveExpression(set, w.unit).empty())

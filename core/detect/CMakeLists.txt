@@ -25,4 +25,4 @@ add_library(mimicface_detect STATIC
 )
 target_include_directories(mimicface_detect PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(mimicface_detect SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(mimicface_detect PUBLIC mimicface_core ${OpenCV_LIBS})
+target_link_libraries(mimicface_detect PUBLIC mimicface_util ${OpenCV_LIBS})

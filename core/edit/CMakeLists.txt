@@ -1,5 +1,5 @@
 # core/edit: the editor's window-free core (document, edit commands and undo, mirror editing,
-# screen <-> world math, edit scripts). No Vulkan, no window: links only mimicface_core.
+# screen <-> world math, edit scripts). No Vulkan, no window.
 add_library(mimicface_edit STATIC
   changed_ranges.cpp
   face_document.cpp
@@ -12,4 +12,4 @@ add_library(mimicface_edit STATIC
   script_runner.cpp
 )
 target_include_directories(mimicface_edit PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mimicface_edit PUBLIC mimicface_core)
+target_link_libraries(mimicface_edit PUBLIC mimicface_io)

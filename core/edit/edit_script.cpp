@@ -1,6 +1,6 @@
 #include "core/edit/edit_script.h"
 
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "core/model/feature_ids.h"
 
 #include <array>

@@ -1,6 +1,6 @@
 #include "core/io/expression_file.h"
 
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "core/io/model_text.h"
 #include "core/util/format.h"
 
@@ -13,8 +13,8 @@ namespace mf {
 namespace {
 
 using namespace modeltext;
+using namespace text;
 
-const char* const kNameRule = "must be 1 to 64 of A-Z a-z 0-9 _ . -";
 
 class ExpressionReader {
 public:
@@ -84,7 +84,7 @@ private:
         current_ = nullptr;  // the d lines that follow a refused e line are checked, not kept
         ++units_;
         const std::string name = fields.rest();
-        if (!isExpressionName(name)) return errors_.add(line.number, "expression name '" + name + "' " + kNameRule);
+        if (!isName(name)) return errors_.add(line.number, "expression name '" + name + "' " + kNameRule);
         if (const auto [it, added] = names_.emplace(name, line.number); !added)
             return errors_.add(line.number, "expression '" + name + "' is given twice (first on line " +
                                                 std::to_string(it->second) + ")");
@@ -144,15 +144,6 @@ private:
 
 }  // namespace
 
-bool isExpressionName(std::string_view name) {
-    if (name.empty() || name.size() > kMaxExpressionNameLength) return false;
-    for (char c : name)
-        if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.' ||
-              c == '-'))
-            return false;
-    return true;
-}
-
 Status validateExpressionSet(const ExpressionSet& set, const SurfaceModel& model) {
     if (set.units.empty() || set.units.size() > static_cast<size_t>(kMaxExpressionUnits))
         return Error{"an expression set holds 1 to " + std::to_string(kMaxExpressionUnits) + " units, not " +
@@ -161,7 +152,7 @@ Status validateExpressionSet(const ExpressionSet& set, const SurfaceModel& model
         if (c.find_first_of("\r\n") != std::string::npos) return Error{"a comment spans more than one line"};
     std::set<std::string> names;
     for (const ExpressionUnit& unit : set.units) {
-        if (!isExpressionName(unit.name)) return Error{"expression name '" + unit.name + "' " + kNameRule};
+        if (!isName(unit.name)) return Error{"expression name '" + unit.name + "' " + kNameRule};
         if (!names.insert(unit.name).second) return Error{"expression '" + unit.name + "' is given twice"};
         if (unit.surfaceDeltas.size() != model.features.size())
             return Error{"expression '" + unit.name + "' has " + std::to_string(unit.surfaceDeltas.size()) +

@@ -12,7 +12,7 @@
 //
 // Reading needs the model: surface ids, rows and columns must be inside its nets, numbers finite,
 // names unique, UNITS e lines, SURFACES equal to the model's. Every error is reported as
-// "FILE:LINE: rule" (core/io/model_text.h, as ZCM and ZSM); hostile counts are refused before
+// "FILE:LINE: rule" (core/util/text_reader.h, as ZCM and ZSM); hostile counts are refused before
 // anything is allocated for them. Writing is canonical (comments, h, then per unit e and its
 // non-zero deltas in surface, row, column order, numbers in the shortest text that reads back to
 // the same double, DW only when non-zero) and round-trips byte for byte.
@@ -27,11 +27,8 @@
 namespace mf {
 
 inline constexpr int kMaxExpressionUnits = 1000;
-inline constexpr size_t kMaxExpressionNameLength = 64;
 // The reader holds UNITS dense delta nets: their total size is bounded too (256 MiB of deltas).
 inline constexpr size_t kMaxExpressionDeltas = size_t{1} << 23;
-
-bool isExpressionName(std::string_view name);
 
 // Every unit has one delta net per surface of the model, of its net's size, finite; names valid and unique.
 Status validateExpressionSet(const ExpressionSet& set, const SurfaceModel& model);

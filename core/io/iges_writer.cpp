@@ -1,6 +1,6 @@
 #include "core/io/iges_writer.h"
 
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "core/io/iges_sections.h"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #include "core/io/landmarks.h"
 
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 
 #include <cctype>
 #include <charconv>

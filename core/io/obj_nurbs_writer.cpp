@@ -1,6 +1,6 @@
 #include "core/io/obj_nurbs_writer.h"
 
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "core/util/format.h"
 
 namespace mf {

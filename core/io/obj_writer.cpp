@@ -1,6 +1,6 @@
 #include "core/io/obj_writer.h"
 
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "core/nurbs/grid_eval.h"
 
 #include <cstdio>

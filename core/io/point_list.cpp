@@ -1,6 +1,6 @@
 #include "core/io/point_list.h"
 
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 
 #include <charconv>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "core/io/step_writer.h"
 
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "core/io/step_text.h"
 #include "core/nurbs/iso_curve.h"
 

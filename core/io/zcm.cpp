@@ -1,6 +1,6 @@
 #include "core/io/zcm.h"
 
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "core/io/model_text.h"
 
 #include <algorithm>
@@ -9,6 +9,7 @@ namespace mf {
 namespace {
 
 using namespace modeltext;
+using namespace text;
 
 // Everything read about one curve, before it is checked.
 struct CurveDraft {

@@ -1,6 +1,6 @@
 #include "core/io/zsm.h"
 
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "core/io/model_text.h"
 
 #include <limits>
@@ -9,6 +9,7 @@ namespace mf {
 namespace {
 
 using namespace modeltext;
+using namespace text;
 
 constexpr int kNumbersPerPoint = 4;  // the `d ID 4` line: X Y Z W
 

@@ -4,8 +4,8 @@
 // deltas of the generic face (core/model/expression_fit.h), deterministically: the committed asset
 // is this function's output, whether the shapes come from the OBJs or from the committed file.
 
-#include "core/io/obj_mesh.h"
-#include "core/io/scan_displacements.h"
+#include "core/mesh/obj_mesh.h"
+#include "core/mesh/scan_displacements.h"
 #include "core/model/expression_fit.h"
 
 #include <span>

@@ -10,7 +10,7 @@
 // normals exactly where curves meet; Bessel ends keep the tangent the data shows and stay local
 // (unlike natural ends, which straighten the last span).
 
-#include "core/io/obj_mesh.h"
+#include "core/mesh/obj_mesh.h"
 #include "core/model/face_model.h"
 #include "core/model/segmentation.h"
 #include "core/nurbs/interpolate.h"

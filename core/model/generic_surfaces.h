@@ -16,7 +16,7 @@
 // squares (core/model/surface_fit.h), boundary rows fixed, so the joins stay exact. A patch that
 // is two surface features is fitted whole and split afterwards, so its halves join C2.
 
-#include "core/io/obj_mesh.h"
+#include "core/mesh/obj_mesh.h"
 #include "core/model/face_model.h"
 #include "core/model/generic_face.h"
 #include "core/model/knot_harmonisation.h"

@@ -7,7 +7,7 @@
 // tip, forehead) they leave the face, or a few of them meet a nose beside it; from a nostril's
 // wall they hit the opposite wall. The rule needs no list of regions, so it holds for any scan.
 
-#include "core/io/obj_mesh.h"
+#include "core/mesh/obj_mesh.h"
 
 #include <glm/vec3.hpp>
 

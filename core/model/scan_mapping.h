@@ -19,7 +19,7 @@
 // philtrum for the upper lip, the lower jaw for the lower) goes around the opening only for the
 // other lip. A vertex whose closest point on its side's surface does not qualify is left out.
 
-#include "core/io/obj_mesh.h"
+#include "core/mesh/obj_mesh.h"
 #include "core/model/face_model.h"
 
 #include <glm/vec3.hpp>

@@ -1,6 +1,6 @@
 #include "core/model/segmentation.h"
 
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 
 #include <charconv>
 #include <sstream>

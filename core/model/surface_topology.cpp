@@ -1,6 +1,6 @@
 #include "core/model/surface_topology.h"
 
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 
 #include <algorithm>
 #include <charconv>

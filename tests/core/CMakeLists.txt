@@ -1,4 +1,4 @@
-# One test file per core source file; one binary for the NURBS core (links no Vulkan).
+# One test file per core source file; one binary for util, nurbs, mesh, model and io (links no Vulkan).
 add_executable(core_tests
   nurbs/test_knots.cpp
   nurbs/test_basis.cpp
@@ -10,14 +10,16 @@ add_executable(core_tests
   nurbs/test_grid_eval.cpp
   nurbs/test_banded_solver.cpp
   nurbs/test_interpolate.cpp
-  io/test_atomic_file.cpp
+  util/test_atomic_file.cpp
+  util/test_text_reader.cpp
   io/test_png_writer.cpp
   io/test_point_list.cpp
   io/test_model_text.cpp
   io/test_zcm.cpp
   io/test_zsm.cpp
   io/test_malformed_corpus.cpp
-  io/test_obj_mesh.cpp
+  mesh/test_obj_mesh.cpp
+  mesh/test_welded_mesh.cpp
   io/test_obj_writer.cpp
   io/test_landmarks.cpp
   io/test_cad_export.cpp
@@ -40,14 +42,14 @@ add_executable(core_tests
   model/test_knot_harmonisation.cpp
   util/test_envelope_cholesky.cpp
   io/test_expression_file.cpp
-  io/test_scan_displacements.cpp
+  mesh/test_scan_displacements.cpp
   model/test_expression_fit.cpp
   model/test_expression_pose.cpp
   model/test_generic_expressions.cpp
   model/test_fidelity.cpp
 )
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(core_tests PRIVATE mimicface_core ZLIB::ZLIB Catch2::Catch2WithMain)
+target_link_libraries(core_tests PRIVATE mimicface_io ZLIB::ZLIB Catch2::Catch2WithMain)
 # The malformed ZCM/ZSM files and their expected errors (io/corpus/MANIFEST).
 target_compile_definitions(core_tests PRIVATE MIMICFACE_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/io/corpus")
 # The committed generic face assets (the scan, its segmentation, the ZCM/ZSM it builds).

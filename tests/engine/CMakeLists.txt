@@ -18,7 +18,7 @@ add_executable(engine_tests
   test_surface_renderer.cpp
 )
 target_include_directories(engine_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(engine_tests PRIVATE mimicface_engine Catch2::Catch2WithMain)
+target_link_libraries(engine_tests PRIVATE mimicface_engine mimicface_io Catch2::Catch2WithMain)
 target_compile_definitions(engine_tests PRIVATE MIMICFACE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 catch_discover_tests(engine_tests PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
 

@@ -6,7 +6,8 @@ endif()
 # The readers' sources are compiled into the target so that libFuzzer's coverage sees them.
 set(core ${PROJECT_SOURCE_DIR}/core)
 add_executable(fuzz_zcm_zsm fuzz_zcm_zsm.cpp
-  ${core}/io/atomic_file.cpp ${core}/io/model_text.cpp ${core}/io/zcm.cpp ${core}/io/zsm.cpp
+  ${core}/util/atomic_file.cpp ${core}/util/text_reader.cpp ${core}/io/model_text.cpp ${core}/io/zcm.cpp
+  ${core}/io/zsm.cpp
   ${core}/model/face_model.cpp ${core}/model/feature_ids.cpp)
 target_include_directories(fuzz_zcm_zsm PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fuzz_zcm_zsm PRIVATE glm::glm)

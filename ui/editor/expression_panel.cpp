@@ -8,7 +8,7 @@
 
 #include "core/anim/capture.h"
 #include "core/io/expression_file.h"
-#include "core/io/livelink_csv.h"
+#include "core/anim/livelink_csv.h"
 #include "core/model/expression_pose.h"
 
 #include <imgui.h>

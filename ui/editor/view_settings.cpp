@@ -1,6 +1,6 @@
 #include "ui/editor/view_settings.h"
 
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "core/util/format.h"
 
 #include <charconv>

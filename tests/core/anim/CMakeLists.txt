@@ -1,11 +1,11 @@
-# core/anim and the Live Link importer (issue 7): a binary of its own (links no Vulkan, no window).
+# core/anim: a binary of its own (links no Vulkan, no window).
 add_executable(anim_tests
   test_track.cpp
   test_timeline.cpp
   test_playback.cpp
   test_presets.cpp
   test_capture.cpp
-  ../io/test_livelink_csv.cpp
+  test_livelink_csv.cpp
 )
 target_include_directories(anim_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(anim_tests PRIVATE mimicface_anim Catch2::Catch2WithMain)
@@ -13,9 +13,9 @@ target_link_libraries(anim_tests PRIVATE mimicface_anim Catch2::Catch2WithMain)
 target_compile_definitions(anim_tests PRIVATE MIMICFACE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 catch_discover_tests(anim_tests TEST_PREFIX "anim: ")
 
-# The glTF export (core/io/welded_mesh, core/io/gltf_export), read back with tinygltf.
+# The glTF export (core/anim/gltf_export), read back with tinygltf.
 find_package(TinyGLTF REQUIRED)
-add_executable(gltf_tests test_welded_mesh.cpp test_gltf_export.cpp)
+add_executable(gltf_tests test_gltf_export.cpp)
 target_include_directories(gltf_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(gltf_tests PRIVATE mimicface_gltf TinyGLTF::TinyGLTF Catch2::Catch2WithMain)
 target_compile_definitions(gltf_tests PRIVATE MIMICFACE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

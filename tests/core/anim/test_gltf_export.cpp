@@ -1,6 +1,6 @@
-#include "core/io/gltf_export.h"
+#include "core/anim/gltf_export.h"
 
-#include "core/io/livelink_csv.h"
+#include "core/anim/livelink_csv.h"
 #include "core/io/zsm.h"
 #include "tests/core/anim/synthetic_expressions.h"
 

@@ -3,7 +3,7 @@
 // engine/camera.h's frameBox (perspective, Vulkan depth [0, 1], y flipped) in double precision.
 
 #include "core/edit/face_document.h"
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "tests/support/scratch_dir.h"
 
 #include <catch2/catch.hpp>

@@ -1,7 +1,7 @@
 // Every file in corpus/ breaks one rule of the ZCM or ZSM format; corpus/MANIFEST names the error
 // its reading must report. The same files seed the fuzzer (tests/fuzz).
 
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "core/io/zcm.h"
 #include "core/io/zsm.h"
 

@@ -1,4 +1,4 @@
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "core/io/step_text.h"
 #include "core/io/step_writer.h"
 #include "tests/core/io/cad_test_models.h"

@@ -2,7 +2,7 @@
 // The generic face's committed inputs, read once per test process: the ICT scan, its landmarks
 // and the curve segmentation (assets/, see assets/GENERIC_FACE.md).
 
-#include "core/io/obj_mesh.h"
+#include "core/mesh/obj_mesh.h"
 #include "core/model/segmentation.h"
 
 #include <string>

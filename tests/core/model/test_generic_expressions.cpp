@@ -1,9 +1,9 @@
 // The generic face's 53 expression units (assets/expressions.zex) against the ICT-FaceKit shapes
 // they were fitted to (assets/third_party/ict-face/expressions_displacements.txt).
 
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "core/io/expression_file.h"
-#include "core/io/scan_displacements.h"
+#include "core/mesh/scan_displacements.h"
 #include "core/io/zsm.h"
 #include "core/model/arkit_names.h"
 #include "core/model/expression_pose.h"

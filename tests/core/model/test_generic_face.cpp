@@ -1,6 +1,6 @@
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "core/io/landmarks.h"
-#include "core/io/obj_mesh.h"
+#include "core/mesh/obj_mesh.h"
 #include "core/io/zcm.h"
 #include "core/model/generic_face.h"
 #include "core/nurbs/knot_ops.h"

@@ -1,7 +1,7 @@
 // The editor window under Xvfb: drag, save, undo, mirror, screenshot (issue 5's testability list).
 
 #include "core/edit/face_document.h"
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "core/io/zsm.h"
 #include "tests/ui/editor/editor_run.h"
 

@@ -1,7 +1,7 @@
 #pragma once
 // Binary glTF 2.0 (.glb) export of the face for game engines, written with tinygltf (Debian's
 // libtinygltf-dev):
-//   - one mesh, one primitive: the neutral face tessellated on the CPU (core/io/welded_mesh.h: an
+//   - one mesh, one primitive: the neutral face tessellated on the CPU (core/mesh/welded_mesh.h: an
 //     N x N grid per surface, shared boundaries welded and T-junctions closed, so it is watertight):
 //     POSITION, NORMAL, uint32 indices, a skin-tone PBR material;
 //   - one morph target per exported expression unit (POSITION and NORMAL displacements: the mesh

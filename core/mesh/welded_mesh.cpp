@@ -1,4 +1,4 @@
-#include "core/io/welded_mesh.h"
+#include "core/mesh/welded_mesh.h"
 
 #include <glm/geometric.hpp>
 #include <glm/vector_relational.hpp>
@@ -109,30 +109,32 @@ struct Insertion {
 
 }  // namespace
 
-Result<WeldedMesh> buildWeldedMesh(const SurfaceModel& model, int pointsPerSide, double relativeTolerance) {
+Result<WeldedMesh> buildWeldedMesh(std::span<const Surface<double>> surfaces, int pointsPerSide,
+                                   double relativeTolerance) {
     const int n = pointsPerSide;
     if (n < 2 || n > 1024) return Error{"points per side " + std::to_string(n) + " is outside 2..1024"};
     if (!(relativeTolerance > 0 && relativeTolerance < 1e-2)) return Error{"the weld tolerance must be in (0, 0.01)"};
-    if (model.features.empty()) return Error{"the model has no surfaces"};
-    if (Status s = validateSurfaceModel(model); !s) return s.error();
-    const int surfaces = static_cast<int>(model.features.size());
+    if (surfaces.empty()) return Error{"the model has no surfaces"};
+    for (size_t s = 0; s < surfaces.size(); ++s)
+        if (Status st = validateSurface(surfaces[s]); !st) return Error{"surface " + std::to_string(s) + ": " + st.message()};
+    const int surfaceCount = static_cast<int>(surfaces.size());
     const Grid grid{n};
 
     glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
-    for (const auto& f : model.features)
-        for (const auto& p : f.surface.controlPoints) {
+    for (const Surface<double>& surf : surfaces)
+        for (const auto& p : surf.controlPoints) {
             lo = glm::min(lo, glm::dvec3(cartesian(p)));
             hi = glm::max(hi, glm::dvec3(cartesian(p)));
         }
     const double tolerance = relativeTolerance * std::max(glm::distance(lo, hi), 1e-12);
 
     // 1. Grid points, welded in order: each raw grid vertex maps to the first point it coincides with.
-    const size_t rawCount = grid.raw(surfaces, 0, 0);
+    const size_t rawCount = grid.raw(surfaceCount, 0, 0);
     std::vector<glm::dvec3> rawPoints(rawCount);
     std::vector<size_t> root(rawCount);
     Welder welder(tolerance);
-    for (int s = 0; s < surfaces; ++s) {
-        const Surface<double>& surf = model.features[static_cast<size_t>(s)].surface;
+    for (int s = 0; s < surfaceCount; ++s) {
+        const Surface<double>& surf = surfaces[static_cast<size_t>(s)];
         for (int i = 0; i < n; ++i)
             for (int j = 0; j < n; ++j) {
                 const size_t r = grid.raw(s, i, j);
@@ -147,7 +149,7 @@ Result<WeldedMesh> buildWeldedMesh(const SurfaceModel& model, int pointsPerSide,
     for (size_t r = 0; r < rawCount; ++r) {
         const int s = static_cast<int>(r / (static_cast<size_t>(n) * n));
         const int i = static_cast<int>(r / n % n), j = static_cast<int>(r % n);
-        const Surface<double>& surf = model.features[static_cast<size_t>(s)].surface;
+        const Surface<double>& surf = surfaces[static_cast<size_t>(s)];
         const MeshVertexSource source{s, gridParameter(surf.uStart(), surf.uEnd(), i, n),
                                       gridParameter(surf.vStart(), surf.vEnd(), j, n)};
         if (root[r] == r) {
@@ -170,7 +172,7 @@ Result<WeldedMesh> buildWeldedMesh(const SurfaceModel& model, int pointsPerSide,
     std::vector<uint32_t> boundary;  // every vertex on some surface's side, once
     {
         std::vector<bool> seen(sourcesOf.size(), false);
-        for (int s = 0; s < surfaces; ++s)
+        for (int s = 0; s < surfaceCount; ++s)
             for (Side side : {kU0, kU1, kV0, kV1})
                 for (int k = 0; k < n; ++k) {
                     const auto [i, j] = grid.sideVertex(side, k);
@@ -179,8 +181,8 @@ Result<WeldedMesh> buildWeldedMesh(const SurfaceModel& model, int pointsPerSide,
                 }
     }
     std::map<std::array<int, 3>, std::vector<Insertion>> insertions;  // (surface, side, segment)
-    for (int s = 0; s < surfaces; ++s) {
-        const Surface<double>& surf = model.features[static_cast<size_t>(s)].surface;
+    for (int s = 0; s < surfaceCount; ++s) {
+        const Surface<double>& surf = surfaces[static_cast<size_t>(s)];
         for (Side side : {kU0, kU1, kV0, kV1}) {
             const bool alongV = side == kU0 || side == kU1;  // the side's parameter is v
             const double fixed = side == kU0   ? surf.uStart()
@@ -218,7 +220,7 @@ Result<WeldedMesh> buildWeldedMesh(const SurfaceModel& model, int pointsPerSide,
             for (uint32_t v : boundary) {
                 if (onSurface(v, s)) continue;
                 const MeshVertexSource& src = sourcesOf[v][0];
-                const Surface<double>& other = model.features[static_cast<size_t>(src.surface)].surface;
+                const Surface<double>& other = surfaces[static_cast<size_t>(src.surface)];
                 const glm::dvec3 p = surfacePoint(other, src.u, src.v);
                 if (glm::any(glm::lessThan(p, boxLo - maxSlack)) || glm::any(glm::greaterThan(p, boxHi + maxSlack)))
                     continue;
@@ -260,8 +262,8 @@ Result<WeldedMesh> buildWeldedMesh(const SurfaceModel& model, int pointsPerSide,
         int segment;
         bool reversed;
     };
-    for (int s = 0; s < surfaces; ++s) {
-        const Surface<double>& surf = model.features[static_cast<size_t>(s)].surface;
+    for (int s = 0; s < surfaceCount; ++s) {
+        const Surface<double>& surf = surfaces[static_cast<size_t>(s)];
         for (int i = 0; i + 1 < n; ++i)
             for (int j = 0; j + 1 < n; ++j) {
                 const std::array<int, 2> c00{i, j}, c10{i + 1, j}, c11{i + 1, j + 1}, c01{i, j + 1};
@@ -310,26 +312,26 @@ Result<WeldedMesh> buildWeldedMesh(const SurfaceModel& model, int pointsPerSide,
         mesh.sources.insert(mesh.sources.end(), list.begin(), list.end());
         mesh.sourceStart.push_back(static_cast<uint32_t>(mesh.sources.size()));
     }
-    if (Status st = evaluateWeldedMesh(mesh, model, mesh.positions, mesh.normals); !st) return st.error();
+    if (Status st = evaluateWeldedMesh(mesh, surfaces, mesh.positions, mesh.normals); !st) return st.error();
     return mesh;
 }
 
-Status evaluateWeldedMesh(const WeldedMesh& mesh, const SurfaceModel& posed, std::vector<glm::dvec3>& positions,
-                          std::vector<glm::dvec3>& normals) {
+Status evaluateWeldedMesh(const WeldedMesh& mesh, std::span<const Surface<double>> posed,
+                          std::vector<glm::dvec3>& positions, std::vector<glm::dvec3>& normals) {
     const size_t count = mesh.sourceStart.empty() ? 0 : mesh.sourceStart.size() - 1;
     for (const MeshVertexSource& s : mesh.sources)
-        if (s.surface < 0 || static_cast<size_t>(s.surface) >= posed.features.size())
+        if (s.surface < 0 || static_cast<size_t>(s.surface) >= posed.size())
             return Error{"the mesh uses surface " + std::to_string(s.surface) + ", the model has " +
-                         std::to_string(posed.features.size())};
+                         std::to_string(posed.size())};
     positions.resize(count);
     normals.resize(count);
     for (size_t k = 0; k < count; ++k) {
         const MeshVertexSource& first = mesh.sources[mesh.sourceStart[k]];
-        positions[k] = surfacePoint(posed.features[static_cast<size_t>(first.surface)].surface, first.u, first.v);
+        positions[k] = surfacePoint(posed[static_cast<size_t>(first.surface)], first.u, first.v);
         glm::dvec3 sum(0.0);
         for (uint32_t q = mesh.sourceStart[k]; q < mesh.sourceStart[k + 1]; ++q) {
             const MeshVertexSource& s = mesh.sources[q];
-            sum += surfaceNormal(posed.features[static_cast<size_t>(s.surface)].surface, s.u, s.v);
+            sum += surfaceNormal(posed[static_cast<size_t>(s.surface)], s.u, s.v);
         }
         const double len = glm::length(sum);
         normals[k] = len > 0 ? sum / len : glm::dvec3(0, 0, 1);

@@ -1,4 +1,4 @@
-#include "core/io/welded_mesh.h"
+#include "core/mesh/welded_mesh.h"
 
 #include "core/io/zsm.h"
 #include "core/model/expression_pose.h"
@@ -64,11 +64,11 @@ Topology topology(const WeldedMesh& mesh) {
 }  // namespace
 
 TEST_CASE("the welded mesh of the generic face is watertight: one disk, closed at every T-junction",
-          "[anim][gltf][welded-mesh]") {
+          "[mesh][welded-mesh]") {
     auto face = readZsm(kGenericFace);
     REQUIRE(face.ok());
     for (int n : {5, 16, 33}) {
-        auto mesh = buildWeldedMesh(*face, n);
+        auto mesh = buildWeldedMesh(surfacesOf(*face), n);
         REQUIRE(mesh.ok());
         const Topology topo = topology(*mesh);
         INFO("N " << n << ": " << mesh->vertexCount() << " vertices, " << mesh->triangleCount() << " triangles, "
@@ -99,10 +99,10 @@ TEST_CASE("the welded mesh of the generic face is watertight: one disk, closed a
     }
 }
 
-TEST_CASE("the welded mesh evaluates on a posed face with the same topology", "[anim][gltf][welded-mesh]") {
+TEST_CASE("the welded mesh evaluates on a posed face with the same topology", "[mesh][welded-mesh]") {
     auto face = readZsm(kGenericFace);
     REQUIRE(face.ok());
-    auto mesh = buildWeldedMesh(*face, 9);
+    auto mesh = buildWeldedMesh(surfacesOf(*face), 9);
     REQUIRE(mesh.ok());
     // An affine delta moves every curve by the same map whatever its control polygon, so surfaces
     // that share a boundary curve (with different control points) still meet when posed.
@@ -121,7 +121,7 @@ TEST_CASE("the welded mesh evaluates on a posed face with the same topology", "[
     auto posed = poseFace(*face, set, jaw);
     REQUIRE(posed.ok());
     std::vector<glm::dvec3> positions, normals;
-    REQUIRE(evaluateWeldedMesh(*mesh, *posed, positions, normals).ok());
+    REQUIRE(evaluateWeldedMesh(*mesh, surfacesOf(*posed), positions, normals).ok());
     REQUIRE(positions.size() == mesh->vertexCount());
     // Every source of a welded vertex still agrees on the posed face (shared points share deltas).
     double gap = 0, moved = 0;
@@ -139,7 +139,7 @@ TEST_CASE("the welded mesh evaluates on a posed face with the same topology", "[
     CHECK(gap < 1e-9);
     SurfaceModel fewer = *face;
     fewer.features.resize(3);
-    CHECK(evaluateWeldedMesh(*mesh, fewer, positions, normals).message().find("the model has 3") != std::string::npos);
-    CHECK(buildWeldedMesh(*face, 1).error().message == "points per side 1 is outside 2..1024");
-    CHECK(buildWeldedMesh(SurfaceModel{}, 4).error().message == "the model has no surfaces");
+    CHECK(evaluateWeldedMesh(*mesh, surfacesOf(fewer), positions, normals).message().find("the model has 3") != std::string::npos);
+    CHECK(buildWeldedMesh(surfacesOf(*face), 1).error().message == "points per side 1 is outside 2..1024");
+    CHECK(buildWeldedMesh({}, 4).error().message == "the model has no surfaces");
 }

@@ -28,6 +28,7 @@ namespace mf {
 inline constexpr double kScanDisplacementStep = 1e-4;  // cm
 inline constexpr double kScanDisplacementSteps = 1e4;  // steps per cm: value = steps / this, exactly rounded
 inline constexpr int kMaxScanVertices = 1 << 22;
+inline constexpr int kMaxScanShapes = 1000;
 inline constexpr int kMaxScanSteps = 1'000'000'000;               // |DX| etc.: 1 km, far above any face
 inline constexpr size_t kMaxScanDisplacements = size_t{1} << 24;  // UNITS x VERTICES held in memory
 

@@ -1,4 +1,4 @@
-#include "core/io/obj_mesh.h"
+#include "core/mesh/obj_mesh.h"
 
 #include <catch2/catch.hpp>
 

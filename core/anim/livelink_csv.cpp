@@ -1,7 +1,7 @@
-#include "core/io/livelink_csv.h"
+#include "core/anim/livelink_csv.h"
 
-#include "core/io/atomic_file.h"
-#include "core/io/model_text.h"
+#include "core/util/atomic_file.h"
+#include "core/util/text_reader.h"
 #include "core/model/arkit_names.h"
 #include "core/util/format.h"
 
@@ -152,7 +152,7 @@ Result<double> parseLiveLinkTimecode(std::string_view text, double fps) {
 
 Result<LiveLinkCapture> parseLiveLinkCsv(std::string_view text, const std::string& fileName,
                                          const LiveLinkOptions& options) {
-    modeltext::ErrorList errors(fileName);
+    text::ErrorList errors(fileName);
     const auto fail = [&](int line, const std::string& message) {
         errors.add(line, message);
         return errors.error();

@@ -1,4 +1,4 @@
-#include "core/io/scan_displacements.h"
+#include "core/mesh/scan_displacements.h"
 
 #include <catch2/catch.hpp>
 

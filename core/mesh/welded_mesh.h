@@ -1,5 +1,5 @@
 #pragma once
-// A watertight triangle mesh of a surface model, for exports that want one mesh (glTF): each
+// A watertight triangle mesh of a set of NURBS surfaces (a face model's), for exports that want one mesh (glTF): each
 // surface tessellated on an N x N parameter grid, then
 //   1. coincident vertices welded (shared boundaries evaluate to the same points up to rounding,
 //      and collapsed sides to one point), and
@@ -16,12 +16,13 @@
 // targets need. A vertex's position comes from its first source; its normal is the normalised sum
 // of its sources' normals (a welded boundary vertex averages its surfaces').
 
-#include "core/model/face_model.h"
+#include "core/nurbs/surface.h"
 #include "core/util/result.h"
 
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace mf {
@@ -45,10 +46,11 @@ struct WeldedMesh {
 
 // pointsPerSide: 2 .. 1024; relativeTolerance: of the control box's diagonal, for welding and for
 // "lies on a side".
-Result<WeldedMesh> buildWeldedMesh(const SurfaceModel& model, int pointsPerSide, double relativeTolerance = 1e-8);
+Result<WeldedMesh> buildWeldedMesh(std::span<const Surface<double>> surfaces, int pointsPerSide,
+                                   double relativeTolerance = 1e-8);
 
-// The mesh's vertices evaluated on `posed` (the model it was built from, control points moved).
-Status evaluateWeldedMesh(const WeldedMesh& mesh, const SurfaceModel& posed, std::vector<glm::dvec3>& positions,
-                          std::vector<glm::dvec3>& normals);
+// The mesh's vertices evaluated on `posed` (the surfaces it was built from, control points moved).
+Status evaluateWeldedMesh(const WeldedMesh& mesh, std::span<const Surface<double>> posed,
+                          std::vector<glm::dvec3>& positions, std::vector<glm::dvec3>& normals);
 
 }  // namespace mf

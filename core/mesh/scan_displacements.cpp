@@ -1,8 +1,7 @@
-#include "core/io/scan_displacements.h"
+#include "core/mesh/scan_displacements.h"
 
-#include "core/io/atomic_file.h"
-#include "core/io/expression_file.h"
-#include "core/io/model_text.h"
+#include "core/util/atomic_file.h"
+#include "core/util/text_reader.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +10,7 @@
 namespace mf {
 namespace {
 
-using namespace modeltext;
+using namespace text;
 
 class ScanDisplacementReader {
 public:
@@ -42,7 +41,7 @@ private:
             if (line.tag != 'n')
                 return errors_.add(line.number, "the first line that is not a comment must be 'n VERTICES UNITS'");
             const auto vertices = fields.count("the vertex count", kMaxScanVertices);
-            const auto units = vertices ? fields.count("the shape count", kMaxExpressionUnits) : std::nullopt;
+            const auto units = vertices ? fields.count("the shape count", kMaxScanShapes) : std::nullopt;
             if (!units || !fields.finish()) return;
             if (static_cast<size_t>(*vertices) * static_cast<size_t>(*units) > kMaxScanDisplacements)
                 return errors_.add(line.number, std::to_string(*units) + " shapes of " + std::to_string(*vertices) +
@@ -88,7 +87,7 @@ private:
         ++shapeLines_;
         const std::string name = fields.rest();
         std::string problem;
-        if (!isExpressionName(name))
+        if (!isName(name))
             problem = "shape name '" + name + "' must be 1 to 64 of A-Z a-z 0-9 _ . -";
         else if (const auto [it, added] = names_.emplace(name, line.number); !added)
             problem = "shape '" + name + "' is given twice (first on line " + std::to_string(it->second) + ")";

@@ -1,6 +1,6 @@
-#include "core/io/obj_mesh.h"
+#include "core/mesh/obj_mesh.h"
 
-#include "core/io/atomic_file.h"
+#include "core/util/atomic_file.h"
 
 #include <charconv>
 

@@ -1,4 +1,4 @@
-#include "core/io/livelink_csv.h"
+#include "core/anim/livelink_csv.h"
 
 #include "core/model/arkit_names.h"
 

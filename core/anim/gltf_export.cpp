@@ -1,7 +1,7 @@
-#include "core/io/gltf_export.h"
+#include "core/anim/gltf_export.h"
 
-#include "core/io/atomic_file.h"
-#include "core/io/welded_mesh.h"
+#include "core/util/atomic_file.h"
+#include "core/mesh/welded_mesh.h"
 #include "core/model/expression_pose.h"
 
 #include <tiny_gltf.h>
@@ -127,7 +127,8 @@ Result<std::string> formatGltfBinary(const SurfaceModel& model, const GltfExport
             if (u < 0 || static_cast<size_t>(u) >= options.expressions->units.size())
                 return Error{"no expression unit " + std::to_string(u)};
 
-    auto mesh = buildWeldedMesh(model, options.pointsPerSide);
+    if (Status s = validateSurfaceModel(model); !s) return s.error();
+    auto mesh = buildWeldedMesh(surfacesOf(model), options.pointsPerSide);
     if (!mesh) return mesh.error();
     GltfSummary sum;
     sum.vertices = mesh->vertexCount();
@@ -161,7 +162,7 @@ Result<std::string> formatGltfBinary(const SurfaceModel& model, const GltfExport
         const std::vector<ExpressionWeight> one = {{unit.name, 1.0}};
         auto posed = poseFace(model, *options.expressions, one);
         if (!posed) return Error{"expression '" + unit.name + "': " + posed.error().message};
-        if (Status s = evaluateWeldedMesh(*mesh, *posed, positions, normals); !s) return s.error();
+        if (Status s = evaluateWeldedMesh(*mesh, surfacesOf(*posed), positions, normals); !s) return s.error();
         for (size_t k = 0; k < positions.size(); ++k) {
             positions[k] -= mesh->positions[k];
             normals[k] -= mesh->normals[k];
