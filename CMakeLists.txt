@@ -23,7 +23,7 @@ find_package(Catch2 REQUIRED)
 
 enable_testing()
 
-# Layers, bottom up (DESIGN.md): dependencies point downwards only.
+# Layers, bottom up (docs/ARCHITECTURE.md): dependencies point downwards only.
 add_subdirectory(core)
 add_subdirectory(shaders)
 add_subdirectory(engine)

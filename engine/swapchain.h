@@ -3,7 +3,8 @@
 // swapchain image, a depth image (readable, for picking), the render pass (colour cleared and left
 // for presentation), and one "rendering finished" semaphore per image: presentation waits on the
 // semaphore of the image it shows, which is only reused when that image is acquired again
-// (DESIGN.md convention 4). Recreated as a whole on resize or when presentation reports it out of date.
+// (docs/ARCHITECTURE.md, convention 4). Recreated as a whole on resize or when presentation
+// reports it out of date.
 
 #include "engine/buffer.h"
 #include "engine/image.h"

@@ -3,7 +3,7 @@
 # Argument parsing and JSON output, shared by every subcommand (and unit-tested on their own).
 add_library(mimicface_cli STATIC cli/args.cpp cli/json.cpp)
 target_include_directories(mimicface_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mimicface_cli PUBLIC glm::glm)
+target_link_libraries(mimicface_cli PUBLIC mimicface_util glm::glm)
 
 add_executable(mimicface
   main.cpp

@@ -61,13 +61,8 @@ int benchCpuEval(CommandArgs args) {
     parser.option("threads", "N", "worker threads (default 1)", &threadsText);
     if (auto exit = parser.parse(args)) return *exit;
     int grid = 0, threads = 0;
-    try {
-        grid = static_cast<int>(parseInteger(gridText, "--grid", 2, 8192));
-        threads = static_cast<int>(parseInteger(threadsText, "--threads", 1, 256));
-    } catch (const UsageError& e) {
-        std::fprintf(stderr, "mimicface bench cpu-eval: %s\n\n%s", e.what(), parser.usage().c_str());
-        return kExitUsage;
-    }
+    grid = static_cast<int>(parseInteger(gridText, "--grid", 2, 8192));
+    threads = static_cast<int>(parseInteger(threadsText, "--threads", 1, 256));
     const Surface<double> surface = benchmarkSurface();
     const EvalFigures f = benchGrid<float>(surface, grid, threads);
     const EvalFigures d = benchGrid<double>(surface, grid, threads);
@@ -174,10 +169,7 @@ int runBench(CommandArgs args) {
         "  fit       reverse computation of 34 curves, milliseconds\n"
         "  gpu       Vulkan compute evaluation, tessellated rendering, edit-to-result time\n"
         "  playback  expression playback (timeline, GPU morphs, 1280x720 frames), fps\n";
-    if (args.empty()) {
-        std::fprintf(stderr, "mimicface bench: which benchmark?\n\n%s", usage);
-        return kExitUsage;
-    }
+    if (args.empty()) throw UsageError(std::string("which benchmark?\n\n") + usage);
     if (args[0] == "--help" || args[0] == "-h") {
         std::fputs(usage, stdout);
         return 0;
@@ -186,8 +178,7 @@ int runBench(CommandArgs args) {
     if (args[0] == "fit") return benchFit(args.subspan(1));
     if (args[0] == "gpu") return benchGpu(args.subspan(1));
     if (args[0] == "playback") return benchPlayback(args.subspan(1));
-    std::fprintf(stderr, "mimicface bench: unknown benchmark '%s'\n\n%s", args[0].c_str(), usage);
-    return kExitUsage;
+    throw UsageError("unknown benchmark '" + args[0] + "'\n\n" + usage);
 }
 
 }  // namespace mf::cli

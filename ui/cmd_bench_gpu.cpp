@@ -141,26 +141,17 @@ int benchGpu(CommandArgs args) {
         modelPath = MIMICFACE_GENERIC_FACE_ZSM;
     if (!modelPath.empty()) {
         auto model = readZsm(modelPath);
-        if (!model) {
-            std::fprintf(stderr, "mimicface bench gpu: %s\n", model.error().message.c_str());
-            return 1;
-        }
+        if (!model) throw Failure(model.error().message);
         surfaces = surfacesOf(*model);
         modelName = modelPath;
     } else {
         surfaces.push_back(benchmarkSurface());
     }
     auto context = Context::create({false, device, true});
-    if (!context) {
-        std::fprintf(stderr, "mimicface bench gpu: %s\n", context.error().message.c_str());
-        return 1;
-    }
+    if (!context) throw Failure(context.error().message);
     Context& c = **context;
     auto model = GpuModel::create(c, surfaces);
-    if (!model) {
-        std::fprintf(stderr, "mimicface bench gpu: %s\n", model.error().message.c_str());
-        return 1;
-    }
+    if (!model) throw Failure(model.error().message);
 
     // Compute against CPU on the same points (the compute grid's).
     auto compute = ComputeEvaluator::create(c, **model, kGrid);

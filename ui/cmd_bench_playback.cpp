@@ -27,10 +27,6 @@ std::filesystem::path assetsDir() {
     return std::filesystem::path(MIMICFACE_GENERIC_FACE_ZSM).parent_path();
 }
 
-int fail(const std::string& message) {
-    std::fprintf(stderr, "mimicface bench playback: %s\n", message.c_str());
-    return 1;
-}
 
 }  // namespace
 
@@ -56,18 +52,18 @@ int benchPlayback(CommandArgs args) {
     if (capturePath.empty()) capturePath = (assetsDir() / "samples" / "livelink_all_blendshapes_sweep.csv").string();
 
     auto model = readZsm(modelPath);
-    if (!model) return fail(model.error().message);
+    if (!model) throw Failure(model.error().message);
     auto set = readExpressions(expressionFile, *model);
-    if (!set) return fail(set.error().message);
+    if (!set) throw Failure(set.error().message);
     auto capture = readLiveLinkCsv(capturePath);
-    if (!capture) return fail(capture.error().message);
+    if (!capture) throw Failure(capture.error().message);
     const Timeline& timeline = capture->timeline;
     const TimelineBinding binding = TimelineBinding::bind(timeline, *set);
     const double frameStep = 1.0 / capture->frameRate;
     const double duration = timeline.duration();
 
     auto context = Context::create({false, device, true});
-    if (!context) return fail(context.error().message);
+    if (!context) throw Failure(context.error().message);
     Context& c = **context;
     const std::vector<Surface<double>> surfaces = surfacesOf(*model);
     PlayerSettings settings;  // 1280 x 720, the compute path at the editor's adaptive grid
@@ -77,11 +73,11 @@ int benchPlayback(CommandArgs args) {
     msaaSettings.samples = 4;
     const std::vector<DeltaNet> deltas = concatenatedDeltas(*set);
     auto player = HeadlessPlayer::create(c, surfaces, deltas, settings);
-    if (!player) return fail(player.error().message);
+    if (!player) throw Failure(player.error().message);
     auto still = HeadlessPlayer::create(c, surfaces, {}, settings);
-    if (!still) return fail(still.error().message);
+    if (!still) throw Failure(still.error().message);
     auto msaaPlayer = HeadlessPlayer::create(c, surfaces, deltas, msaaSettings);
-    if (!msaaPlayer) return fail(msaaPlayer.error().message);
+    if (!msaaPlayer) throw Failure(msaaPlayer.error().message);
 
     // CPU per frame: the timeline for every unit, then the weights into the blender's buffer.
     std::vector<double> weights(set->units.size());
@@ -113,11 +109,11 @@ int benchPlayback(CommandArgs args) {
             2.0);
     };
     const Timing frame = play(**player), msaaFrame = play(**msaaPlayer);
-    if (!status) return fail(status.message());
+    if (!status) throw Failure(status.message());
     const Timing neutral = measure([&] { (void)(*still)->render(false); }, 2.0);
     // The blend's worst case: every unit at a non-zero weight in every frame (a capture moves a few at a time).
     const std::vector<double> allHalf(set->units.size(), 0.5);
-    if (Status s = (*player)->setWeights(allHalf); !s) return fail(s.message());
+    if (Status s = (*player)->setWeights(allHalf); !s) throw Failure(s.message());
     const Timing allUnits = measure([&] { (void)(*player)->render(false); }, 2.0);
 
     const double timelineMs = evaluateUpload.medianSeconds * 1e3 / kBatch;

@@ -81,45 +81,36 @@ int runBuildExpressions(CommandArgs args) {
     parser.option("curves", "FILE", "the segmentation (default assets/generic_face_curves.txt)", &curvesPath);
     parser.option("surfaces", "FILE", "the surface topology (default assets/generic_face_surfaces.txt)", &surfacesPath);
     if (auto exit = parser.parse(args)) return *exit;
-    try {
-        if (scanDir.empty() == displacementsPath.empty())
-            throw UsageError("give one of --scan-dir DIR and --displacements FILE");
-        if (!writeDisplacements.empty() && scanDir.empty()) throw UsageError("--write-displacements needs --scan-dir");
-        if (out.empty()) throw UsageError("--out FILE is required");
-    } catch (const UsageError& e) {
-        std::fprintf(stderr, "mimicface build-expressions: %s\n\n%s", e.what(), parser.usage().c_str());
-        return kExitUsage;
-    }
-    auto fail = [](const std::string& message) {
-        std::fprintf(stderr, "mimicface build-expressions: %s\n", message.c_str());
-        return 1;
-    };
+    if (scanDir.empty() == displacementsPath.empty())
+        throw UsageError("give one of --scan-dir DIR and --displacements FILE");
+    if (!writeDisplacements.empty() && scanDir.empty()) throw UsageError("--write-displacements needs --scan-dir");
+    if (out.empty()) throw UsageError("--out FILE is required");
 
     auto model = readZsm(modelPath);
-    if (!model) return fail(model.error().message);
+    if (!model) throw Failure(model.error().message);
     auto scan = readObj(scanPath);
-    if (!scan) return fail(scan.error().message);
+    if (!scan) throw Failure(scan.error().message);
     auto landmarks = readLandmarks(landmarksPath);
-    if (!landmarks) return fail(landmarks.error().message);
+    if (!landmarks) throw Failure(landmarks.error().message);
     auto segmentation = readCurveSegmentation(curvesPath, *landmarks, static_cast<int>(scan->vertices.size()));
-    if (!segmentation) return fail(segmentation.error().message);
+    if (!segmentation) throw Failure(segmentation.error().message);
     auto curves = buildGenericCurves(*scan, *segmentation);
-    if (!curves) return fail(curves.error().message);
+    if (!curves) throw Failure(curves.error().message);
     auto topology = readFaceTopology(surfacesPath, *landmarks, *segmentation);
-    if (!topology) return fail(topology.error().message);
+    if (!topology) throw Failure(topology.error().message);
     auto built = buildGenericSurfaces(*curves, *topology);
-    if (!built) return fail(built.error().message);
+    if (!built) throw Failure(built.error().message);
 
     auto shapes = scanDir.empty() ? readScanDisplacements(displacementsPath) : shapesFromObjs(scanDir, *model, *scan);
-    if (!shapes) return fail(shapes.error().message);
+    if (!shapes) throw Failure(shapes.error().message);
     if (!writeDisplacements.empty()) {
-        if (Status s = writeScanDisplacements(writeDisplacements, *shapes); !s) return fail(s.message());
+        if (Status s = writeScanDisplacements(writeDisplacements, *shapes); !s) throw Failure(s.message());
         std::printf("wrote %s: %zu shapes over %zu vertex ranges\n", writeDisplacements.c_str(), shapes->shapes.size(),
                     shapes->covered.size());
     }
     auto fitted = fitGenericExpressions(*model, *built, *scan, *shapes);
-    if (!fitted) return fail(fitted.error().message);
-    if (Status s = writeExpressions(out, fitted->set, *model); !s) return fail(s.message());
+    if (!fitted) throw Failure(fitted.error().message);
+    if (Status s = writeExpressions(out, fitted->set, *model); !s) throw Failure(s.message());
 
     std::printf("%zu scan vertices on the face; their distance to the neutral face: RMS %.4f cm, max %.4f cm\n",
                 fitted->vertices, fitted->neutralRms, fitted->neutralMax);
@@ -134,7 +125,7 @@ int runBuildExpressions(CommandArgs args) {
     }
     std::sort(rms.begin(), rms.end()), std::sort(max.begin(), max.end());
     auto gap = largestExpressedGap(*built, *model, fitted->set);
-    if (!gap) return fail(gap.error().message);
+    if (!gap) throw Failure(gap.error().message);
     std::printf(
         "wrote %s: %zu units; fit error RMS median %.4f cm, worst %.4f cm; max median %.4f cm, worst %.4f cm; "
         "largest G0 gap at weight 1 %.2g cm\n",

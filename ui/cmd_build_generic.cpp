@@ -43,46 +43,37 @@ int runBuildGeneric(CommandArgs args) {
     parser.option("plot", "PNG", "also write the curves and surfaces projected on the XY plane over the scan",
                   &plotPath);
     if (auto exit = parser.parse(args)) return *exit;
-    try {
-        if (scanPath.empty()) throw UsageError("--scan OBJ is required");
-        if (landmarksPath.empty()) throw UsageError("--landmarks FILE is required");
-        if (outDir.empty()) throw UsageError("--out DIR is required");
-    } catch (const UsageError& e) {
-        std::fprintf(stderr, "mimicface build-generic: %s\n\n%s", e.what(), parser.usage().c_str());
-        return kExitUsage;
-    }
-    auto fail = [](const std::string& message) {
-        std::fprintf(stderr, "mimicface build-generic: %s\n", message.c_str());
-        return 1;
-    };
+    if (scanPath.empty()) throw UsageError("--scan OBJ is required");
+    if (landmarksPath.empty()) throw UsageError("--landmarks FILE is required");
+    if (outDir.empty()) throw UsageError("--out DIR is required");
 
     auto scan = readObj(scanPath);
-    if (!scan) return fail(scan.error().message);
+    if (!scan) throw Failure(scan.error().message);
     auto landmarks = readLandmarks(landmarksPath);
-    if (!landmarks) return fail(landmarks.error().message);
+    if (!landmarks) throw Failure(landmarks.error().message);
     for (size_t i = 0; i < landmarks->size(); ++i)
         if (static_cast<size_t>((*landmarks)[i]) >= scan->vertices.size())
-            return fail(landmarksPath + ": landmark " + std::to_string(i) + " is vertex " +
+            throw Failure(landmarksPath + ": landmark " + std::to_string(i) + " is vertex " +
                         std::to_string((*landmarks)[i]) + ", outside the scan's " +
                         std::to_string(scan->vertices.size()) + " vertices");
     auto segmentation = readCurveSegmentation(curvesPath, *landmarks, static_cast<int>(scan->vertices.size()));
-    if (!segmentation) return fail(segmentation.error().message);
+    if (!segmentation) throw Failure(segmentation.error().message);
     auto curves = buildGenericCurves(*scan, *segmentation);
-    if (!curves) return fail(curves.error().message);
+    if (!curves) throw Failure(curves.error().message);
 
     auto topology = readFaceTopology(surfacesPath, *landmarks, *segmentation);
-    if (!topology) return fail(topology.error().message);
+    if (!topology) throw Failure(topology.error().message);
     auto surfaces = buildGenericSurfaces(*curves, *topology);
-    if (!surfaces) return fail(surfaces.error().message);
+    if (!surfaces) throw Failure(surfaces.error().message);
     auto fits = fitGenericSurfaces(*surfaces, *scan);
-    if (!fits) return fail(fits.error().message);
+    if (!fits) throw Failure(fits.error().message);
     const std::vector<SharedEdge> edges = sharedEdges(*surfaces);
 
     std::error_code ec;
     std::filesystem::create_directories(outDir, ec);
-    if (ec) return fail(outDir + ": cannot create the folder: " + ec.message());
+    if (ec) throw Failure(outDir + ": cannot create the folder: " + ec.message());
     const std::string zcmPath = (std::filesystem::path(outDir) / "generic_face.zcm").string();
-    if (Status s = writeZcm(zcmPath, surfaces->curves); !s) return fail(s.message());
+    if (Status s = writeZcm(zcmPath, surfaces->curves); !s) throw Failure(s.message());
     double worst = 0;
     size_t points = 0;
     for (const GenericCurve& c : curves->curves) worst = std::max(worst, c.maxResidual), points += c.dataPoints.size();
@@ -90,9 +81,9 @@ int runBuildGeneric(CommandArgs args) {
                 zcmPath.c_str(), curves->model.features.size(), points, worst);
 
     const std::string zsmPath = (std::filesystem::path(outDir) / "generic_face.zsm").string();
-    if (Status s = writeZsm(zsmPath, surfaces->model); !s) return fail(s.message());
+    if (Status s = writeZsm(zsmPath, surfaces->model); !s) throw Failure(s.message());
     const std::string edgesPath = (std::filesystem::path(outDir) / "generic_face_edges.txt").string();
-    if (Status s = writeFileAtomically(edgesPath, formatSharedEdges(edges)); !s) return fail(s.message());
+    if (Status s = writeFileAtomically(edgesPath, formatSharedEdges(edges)); !s) throw Failure(s.message());
     double worstGap = 0;
     for (const SharedEdge& e : edges) worstGap = std::max(worstGap, e.gap);
     std::printf("wrote %s: %zu surfaces; %s: %zu shared edges, largest G0 gap %.3g cm\n", zsmPath.c_str(),
@@ -113,7 +104,7 @@ int runBuildGeneric(CommandArgs args) {
         std::vector<std::vector<glm::dvec3>> data;
         for (const GenericCurve& c : curves->curves) data.push_back(c.dataPoints);
         const CurvePlot plot = plotCurvesXY(curves->model, scan->vertices, data, 900, &surfaces->model);
-        if (Status s = writePng(plotPath, plot.width, plot.height, plot.rgba); !s) return fail(s.message());
+        if (Status s = writePng(plotPath, plot.width, plot.height, plot.rgba); !s) throw Failure(s.message());
         std::printf("wrote %s (%d x %d)\n", plotPath.c_str(), plot.width, plot.height);
     }
     return 0;

@@ -1,9 +1,9 @@
 // mimicface check: validates a ZCM curve model or ZSM surface model file.
 
-#include "core/util/atomic_file.h"
 #include "core/io/model_text.h"
 #include "core/io/zcm.h"
 #include "core/io/zsm.h"
+#include "core/util/atomic_file.h"
 #include "ui/cli/args.h"
 #include "ui/commands.h"
 
@@ -61,9 +61,9 @@ void printSummary(const std::string& path, const CurveModel& model) {
     for (const CurveFeature& f : model.features) {
         const Curve<double>& c = f.curve;
         std::printf("curve %d%s: degree %d, %d control points, %zu knots, domain [%s, %s], %s\n", f.id,
-                    featureLabel(n == kCurveFeatureCount, featureName(f.id), f.description).c_str(), c.degree, c.numControlPoints(),
-                    c.knots.size(), formatNumber(c.domainStart()).c_str(), formatNumber(c.domainEnd()).c_str(),
-                    isRational(c.controlPoints) ? "rational" : "polynomial");
+                    featureLabel(n == kCurveFeatureCount, featureName(f.id), f.description).c_str(), c.degree,
+                    c.numControlPoints(), c.knots.size(), formatNumber(c.domainStart()).c_str(),
+                    formatNumber(c.domainEnd()).c_str(), isRational(c.controlPoints) ? "rational" : "polynomial");
     }
 }
 
@@ -73,18 +73,15 @@ void printSummary(const std::string& path, const SurfaceModel& model) {
     for (const SurfaceFeature& f : model.features) {
         const Surface<double>& s = f.surface;
         std::printf("surface %d%s: degree %d x %d, %d x %d control points, %zu + %zu knots, %s\n", f.id,
-                    featureLabel(n == kSurfaceFeatureCount, featureName(f.id), f.description).c_str(), s.degreeU, s.degreeV, s.rows, s.cols,
-                    s.knotsU.size(), s.knotsV.size(), isRational(s.controlPoints) ? "rational" : "polynomial");
+                    featureLabel(n == kSurfaceFeatureCount, featureName(f.id), f.description).c_str(), s.degreeU,
+                    s.degreeV, s.rows, s.cols, s.knotsU.size(), s.knotsV.size(),
+                    isRational(s.controlPoints) ? "rational" : "polynomial");
     }
 }
 
 template <class Model>
-int report(const std::string& path, const Result<Model>& model) {
-    if (!model) {
-        std::fprintf(stderr, "%s\n", model.error().message.c_str());
-        return 1;
-    }
-    printSummary(path, *model);
+int report(const std::string& path, Result<Model> model) {
+    printSummary(path, take(std::move(model)));
     return 0;
 }
 
@@ -100,19 +97,16 @@ int runCheck(CommandArgs args) {
     parser.positional("FILE", "the .zcm or .zsm file", &path);
     if (auto exit = parser.parse(args)) return *exit;
 
-    auto text = readTextFile(path, modeltext::kMaxModelFileBytes);
-    if (!text) {
-        std::fprintf(stderr, "%s\n", text.error().message.c_str());
-        return 1;
+    const std::string text = take(readTextFile(path, modeltext::kMaxModelFileBytes));
+    switch (detectFormat(path, text)) {
+        case Format::Zcm:
+            return report(path, parseZcm(text, path));
+        case Format::Zsm:
+            return report(path, parseZsm(text, path));
+        case Format::Unknown:
+            break;
     }
-    switch (detectFormat(path, *text)) {
-    case Format::Zcm: return report(path, parseZcm(*text, path));
-    case Format::Zsm: return report(path, parseZsm(*text, path));
-    case Format::Unknown: break;
-    }
-    std::fprintf(stderr, "%s: neither a ZCM file (first line 'h NUM') nor a ZSM file (first line 'f NUM ...')\n",
-                 path.c_str());
-    return 1;
+    throw Failure(path + ": neither a ZCM file (first line 'h NUM') nor a ZSM file (first line 'f NUM ...')");
 }
 
 }  // namespace mf::cli

@@ -23,10 +23,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int fail(const char* command, const std::string& message) {
-    std::fprintf(stderr, "mimicface %s: %s\n", command, message.c_str());
-    return 1;
-}
 
 // Writes through a temporary next to the target, then renames (no half-written files).
 Status writeImage(const fs::path& path, const cv::Mat& image) {
@@ -120,23 +116,23 @@ int runDetect(CommandArgs args) {
     bool documentOnly = false;
     parser.flag("document-only", "only the document's candidate-by-candidate eye search (no eye-pair scan)",
                 &documentOnly);
-    if (auto code = parser.parse(args)) return *code;
+    if (auto exit = parser.parse(args)) return *exit;
     config.scan.enabled = !documentOnly;
 
     Result<cv::Mat> photo = detect::loadImage(image);
-    if (!photo) return fail("detect", photo.error().message);
+    if (!photo) throw Failure(photo.error().message);
     detect::DetectDebug debug;
     const auto start = std::chrono::steady_clock::now();
     Result<std::vector<detect::Face>> faces = detect::detectFaces(*photo, config, debugDir.empty() ? nullptr : &debug);
     const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
-    if (!faces) return fail("detect", "'" + image + "': " + faces.error().message);
+    if (!faces) throw Failure("'" + image + "': " + faces.error().message);
 
     if (!out.empty() || !debugDir.empty()) {
         const cv::Mat annotated = detect::drawFaces(*photo, *faces);
         if (!out.empty())
-            if (Status s = writeImage(out, annotated); !s) return fail("detect", s.message());
+            if (Status s = writeImage(out, annotated); !s) throw Failure(s.message());
         if (!debugDir.empty())
-            if (Status s = writeDebugImages(debugDir, debug, annotated); !s) return fail("detect", s.message());
+            if (Status s = writeDebugImages(debugDir, debug, annotated); !s) throw Failure(s.message());
     }
     if (json) {
         JsonWriter w;
@@ -176,20 +172,15 @@ int runDetectEval(CommandArgs args) {
     bool documentOnly = false;
     parser.flag("document-only", "only the document's candidate-by-candidate eye search (no eye-pair scan)",
                 &documentOnly);
-    if (auto code = parser.parse(args)) return *code;
+    if (auto exit = parser.parse(args)) return *exit;
     config.scan.enabled = !documentOnly;
     int repeats = 3;
-    try {
-        static constexpr const char* kBaselines[] = {"haar"};
-        if (parser.given("baseline")) baseline = parseChoice(baseline, "--baseline", kBaselines);
-        repeats = static_cast<int>(parseInteger(repeatsText, "--repeats", 1, 100));
-    } catch (const UsageError& e) {
-        std::fprintf(stderr, "mimicface detect-eval: %s\n\n%s", e.what(), parser.usage().c_str());
-        return kExitUsage;
-    }
+    static constexpr const char* kBaselines[] = {"haar"};
+    if (parser.given("baseline")) baseline = parseChoice(baseline, "--baseline", kBaselines);
+    repeats = static_cast<int>(parseInteger(repeatsText, "--repeats", 1, 100));
 
     Result<std::vector<detect::AnnotatedImage>> set = detect::readAnnotations(annotations);
-    if (!set) return fail("detect-eval", set.error().message);
+    if (!set) throw Failure(set.error().message);
     std::vector<detect::BoxDetector> detectors = {[config](const cv::Mat& bgr) -> Result<std::vector<cv::Rect2d>> {
         Result<std::vector<detect::Face>> faces = detect::detectFaces(bgr, config);
         if (!faces) return faces.error();
@@ -200,7 +191,7 @@ int runDetectEval(CommandArgs args) {
     std::string haarPath;
     if (!baseline.empty()) {
         Result<detect::HaarDetector> haar = detect::HaarDetector::load();
-        if (!haar) return fail("detect-eval", haar.error().message);
+        if (!haar) throw Failure(haar.error().message);
         haarPath = haar->path();
         detectors.push_back([h = std::move(*haar)](const cv::Mat& bgr) mutable -> Result<std::vector<cv::Rect2d>> {
             return h.detect(bgr);
@@ -208,7 +199,7 @@ int runDetectEval(CommandArgs args) {
     }
     cv::setNumThreads(1);  // honest single-core timing for both detectors
     Result<std::vector<detect::EvalSummary>> results = detect::evaluateDetectors(annotations, *set, detectors, repeats);
-    if (!results) return fail("detect-eval", results.error().message);
+    if (!results) throw Failure(results.error().message);
 
     if (json) {
         JsonWriter w;

@@ -27,16 +27,11 @@ int runEdit(CommandArgs args) {
     if (auto exit = parser.parse(args)) return *exit;
 
     EditorOptions options;
-    try {
-        const size_t x = size.find('x');
-        if (x == std::string::npos) throw UsageError("--size: expected WxH, got '" + size + "'");
-        options.width = static_cast<int>(parseInteger(size.substr(0, x), "--size width", 64, 8192));
-        options.height = static_cast<int>(parseInteger(size.substr(x + 1), "--size height", 64, 8192));
-        if (!vsync.empty() && vsync != "on" && vsync != "off") throw UsageError("--vsync: expected on or off");
-    } catch (const UsageError& e) {
-        std::fprintf(stderr, "mimicface edit: %s\n\n%s", e.what(), parser.usage().c_str());
-        return kExitUsage;
-    }
+    const size_t x = size.find('x');
+    if (x == std::string::npos) throw UsageError("--size: expected WxH, got '" + size + "'");
+    options.width = static_cast<int>(parseInteger(size.substr(0, x), "--size width", 64, 8192));
+    options.height = static_cast<int>(parseInteger(size.substr(x + 1), "--size height", 64, 8192));
+    if (!vsync.empty() && vsync != "on" && vsync != "off") throw UsageError("--vsync: expected on or off");
     if (!vsync.empty()) options.vsync = vsync == "on";
     options.modelPath = modelPath.empty() ? MIMICFACE_GENERIC_FACE_ZSM : modelPath;
     options.scriptPath = script;

@@ -23,29 +23,22 @@ void jsonVector(JsonWriter& json, const char* name, const Vec3<double>& v) {
     json.key(name).beginArray().value(v.x).value(v.y).value(v.z).endArray();
 }
 
-// u inside [start, end], else an error that names the domain.
-bool inDomain(double u, double start, double end, const char* what, const std::string& owner) {
-    if (u >= start && u <= end) return true;
-    std::fprintf(stderr, "mimicface eval: %s = %s is outside %s's domain [%s, %s]\n", what, formatNumber(u).c_str(),
-                 owner.c_str(), formatNumber(start).c_str(), formatNumber(end).c_str());
-    return false;
+// u inside [start, end], else a failure that names the domain.
+void checkInDomain(double u, double start, double end, const char* what, const std::string& owner) {
+    if (u >= start && u <= end) return;
+    throw Failure(std::string(what) + " = " + formatNumber(u) + " is outside " + owner + "'s domain [" +
+                  formatNumber(start) + ", " + formatNumber(end) + "]");
 }
 
 int evalSurface(const std::string& modelPath, const std::string& name, double u, double v, bool json) {
-    auto model = readZsm(modelPath);
-    if (!model) {
-        std::fprintf(stderr, "mimicface eval: %s\n", model.error().message.c_str());
-        return 1;
-    }
-    auto id = findSurfaceFeature(*model, name);
-    if (!id) {
-        std::fprintf(stderr, "mimicface eval: --surface: %s\n", id.error().message.c_str());
-        return kExitUsage;
-    }
-    const SurfaceFeature& f = model->features[static_cast<size_t>(*id)];
+    auto model = take(readZsm(modelPath));
+    auto id = findSurfaceFeature(model, name);
+    if (!id) throw UsageError("--surface: " + id.error().message);
+    const SurfaceFeature& f = model.features[static_cast<size_t>(*id)];
     const Surface<double>& s = f.surface;
     const std::string owner = "surface " + std::to_string(*id);
-    if (!inDomain(u, s.uStart(), s.uEnd(), "u", owner) || !inDomain(v, s.vStart(), s.vEnd(), "v", owner)) return 1;
+    checkInDomain(u, s.uStart(), s.uEnd(), "u", owner);
+    checkInDomain(v, s.vStart(), s.vEnd(), "v", owner);
     const auto d = surfaceDerivatives(s, u, v, 1);
     const Vec3<double> normal = surfaceNormal(s, u, v);
     if (json) {
@@ -74,19 +67,12 @@ int evalSurface(const std::string& modelPath, const std::string& name, double u,
 }
 
 int evalCurve(const std::string& modelPath, const std::string& name, double u, bool json) {
-    auto model = readZcm(modelPath);
-    if (!model) {
-        std::fprintf(stderr, "mimicface eval: %s\n", model.error().message.c_str());
-        return 1;
-    }
-    auto id = findCurveFeature(*model, name);
-    if (!id) {
-        std::fprintf(stderr, "mimicface eval: --curve: %s\n", id.error().message.c_str());
-        return kExitUsage;
-    }
-    const CurveFeature& f = model->features[static_cast<size_t>(*id)];
+    auto model = take(readZcm(modelPath));
+    auto id = findCurveFeature(model, name);
+    if (!id) throw UsageError("--curve: " + id.error().message);
+    const CurveFeature& f = model.features[static_cast<size_t>(*id)];
     const Curve<double>& c = f.curve;
-    if (!inDomain(u, c.domainStart(), c.domainEnd(), "u", "curve " + std::to_string(*id))) return 1;
+    checkInDomain(u, c.domainStart(), c.domainEnd(), "u", "curve " + std::to_string(*id));
     const auto d = curveDerivatives(c, u, 1);
     if (json) {
         JsonWriter out;
@@ -119,25 +105,20 @@ int runEval(CommandArgs args) {
     parser.flag("json", "print {point, du, dv, normal} (surfaces) or {point, du} (curves) as JSON", &json);
     if (auto exit = parser.parse(args)) return *exit;
     double pu = 0, pv = 0;
-    try {
-        const bool isSurface = parser.given("surface"), isCurve = parser.given("curve");
-        if (isSurface == isCurve) throw UsageError("give one of --surface ID|NAME --uv u,v or --curve ID|NAME --u u");
-        if (isSurface) {
-            if (!parser.given("uv")) throw UsageError("--surface needs --uv u,v");
-            if (parser.given("u")) throw UsageError("--u is for curves; surfaces take --uv u,v");
-            const size_t comma = uv.find(',');
-            if (comma == std::string::npos || uv.find(',', comma + 1) != std::string::npos)
-                throw UsageError("--uv: expected u,v, got '" + uv + "'");
-            pu = parseDouble(uv.substr(0, comma), "--uv");
-            pv = parseDouble(uv.substr(comma + 1), "--uv");
-        } else {
-            if (!parser.given("u")) throw UsageError("--curve needs --u u");
-            if (parser.given("uv")) throw UsageError("--uv is for surfaces; curves take --u u");
-            pu = parseDouble(u, "--u");
-        }
-    } catch (const UsageError& e) {
-        std::fprintf(stderr, "mimicface eval: %s\n\n%s", e.what(), parser.usage().c_str());
-        return kExitUsage;
+    const bool isSurface = parser.given("surface"), isCurve = parser.given("curve");
+    if (isSurface == isCurve) throw UsageError("give one of --surface ID|NAME --uv u,v or --curve ID|NAME --u u");
+    if (isSurface) {
+        if (!parser.given("uv")) throw UsageError("--surface needs --uv u,v");
+        if (parser.given("u")) throw UsageError("--u is for curves; surfaces take --uv u,v");
+        const size_t comma = uv.find(',');
+        if (comma == std::string::npos || uv.find(',', comma + 1) != std::string::npos)
+            throw UsageError("--uv: expected u,v, got '" + uv + "'");
+        pu = parseDouble(uv.substr(0, comma), "--uv");
+        pv = parseDouble(uv.substr(comma + 1), "--uv");
+    } else {
+        if (!parser.given("u")) throw UsageError("--curve needs --u u");
+        if (parser.given("uv")) throw UsageError("--uv is for surfaces; curves take --u u");
+        pu = parseDouble(u, "--u");
     }
     return parser.given("surface") ? evalSurface(modelPath, surface, pu, pv, json)
                                    : evalCurve(modelPath, curve, pu, json);

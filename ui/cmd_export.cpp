@@ -1,7 +1,6 @@
 // mimicface export: a surface model for other tools, as a triangulated mesh (--obj) or as the
 // exact NURBS for CAD (--step, --iges, --obj-nurbs).
 
-#include "core/util/atomic_file.h"
 #include "core/io/cad_export.h"
 #include "core/io/feature_selection.h"
 #include "core/io/iges_writer.h"
@@ -10,6 +9,7 @@
 #include "core/io/step_writer.h"
 #include "core/io/zcm.h"
 #include "core/io/zsm.h"
+#include "core/util/atomic_file.h"
 #include "ui/cli/args.h"
 #include "ui/commands.h"
 #include "ui/expression_args.h"
@@ -51,16 +51,11 @@ struct Output {
     std::string summary;
 };
 
-int fail(const std::string& message) {
-    std::fprintf(stderr, "mimicface export: %s\n", message.c_str());
-    return 1;
-}
-
 }  // namespace
 
 int runExport(CommandArgs args) {
     std::string modelPath, objPath, tess = "32", stepPath, igesPath, objNurbsPath, surfaceList, curvesPath, expression,
-        expressionsPath = MIMICFACE_EXPRESSIONS;
+                                    expressionsPath = MIMICFACE_EXPRESSIONS;
     bool withCurves = false;
     if (exportWantsGltf(args)) return exportGltf(args);  // --gltf: ui/cmd_export_gltf.cpp (issue 7)
     ArgParser parser("export",
@@ -85,85 +80,73 @@ int runExport(CommandArgs args) {
     parser.option("expression", "NAME=W,...", "export a posed face: expression units (or ARKit names) with weights",
                   &expression);
     parser.option("expressions", "FILE",
-                  "the model's expression units (default " + std::string(MIMICFACE_EXPRESSIONS) + ")", &expressionsPath);
+                  "the model's expression units (default " + std::string(MIMICFACE_EXPRESSIONS) + ")",
+                  &expressionsPath);
     if (auto exit = parser.parse(args)) return *exit;
     int points = 0;
     std::vector<ExpressionWeight> weights;
-    try {
-        if (objPath.empty() && stepPath.empty() && igesPath.empty() && objNurbsPath.empty())
-            throw UsageError("--obj OUT.obj is required unless --step, --iges or --obj-nurbs is given");
-        points = static_cast<int>(parseInteger(tess, "--tess", 2, 1024));
-        if (parser.given("tess") && objPath.empty()) throw UsageError("--tess applies to the --obj mesh only");
-        if (parser.given("surfaces") && surfaceList.empty()) throw UsageError("--surfaces: the list is empty");
-        if (parser.given("expression")) weights = parseExpressionWeights(expression);
-        if (parser.given("expressions") && !parser.given("expression"))
-            throw UsageError("--expressions needs --expression");
-    } catch (const UsageError& e) {
-        std::fprintf(stderr, "mimicface export: %s\n\n%s", e.what(), parser.usage().c_str());
-        return kExitUsage;
-    }
+    if (objPath.empty() && stepPath.empty() && igesPath.empty() && objNurbsPath.empty())
+        throw UsageError("--obj OUT.obj is required unless --step, --iges or --obj-nurbs is given");
+    points = static_cast<int>(parseInteger(tess, "--tess", 2, 1024));
+    if (parser.given("tess") && objPath.empty()) throw UsageError("--tess applies to the --obj mesh only");
+    if (parser.given("surfaces") && surfaceList.empty()) throw UsageError("--surfaces: the list is empty");
+    if (parser.given("expression")) weights = parseExpressionWeights(expression);
+    if (parser.given("expressions") && !parser.given("expression"))
+        throw UsageError("--expressions needs --expression");
     withCurves = withCurves || parser.given("curves");
 
-    auto model = readZsm(modelPath);
-    if (!model) return fail(model.error().message);
+    auto model = take(readZsm(modelPath));
     if (!weights.empty()) {
-        auto posed = poseWithExpressions(*model, expressionsPath, weights);
-        if (!posed) return fail(posed.error().message + " (nothing written)");
+        auto posed = poseWithExpressions(model, expressionsPath, weights);
+        if (!posed) throw Failure(posed.error().message + " (nothing written)");
         model = std::move(*posed);
     }
     std::vector<int> ids;
     if (parser.given("surfaces")) {
-        auto selection = parseSurfaceSelection(*model, surfaceList);
-        if (!selection) {
-            std::fprintf(stderr, "mimicface export: --surfaces: %s\n", selection.error().message.c_str());
-            return kExitUsage;
-        }
+        auto selection = parseSurfaceSelection(model, surfaceList);
+        if (!selection) throw UsageError("--surfaces: " + selection.error().message);
         ids = *selection;
     } else {
-        for (const SurfaceFeature& f : model->features) ids.push_back(f.id);
+        for (const SurfaceFeature& f : model.features) ids.push_back(f.id);
     }
     std::optional<CurveModel> curves;
     if (withCurves) {
         const std::string path = curvesPath.empty() ? besideModel(modelPath) : curvesPath;
         auto read = readZcm(path);
         if (!read)
-            return fail(
+            throw Failure(
                 read.error().message +
                 (curvesPath.empty() ? " (--with-curves reads the ZCM beside the model; give --curves FILE.zcm)" : ""));
         curves = std::move(*read);
     }
-    auto prepared = prepareCadExport(*model, ids, curves ? &*curves : nullptr);
-    if (!prepared) return fail(modelPath + ": " + prepared.error().message + " (nothing written)");
+    auto prepared = prepareCadExport(model, ids, curves ? &*curves : nullptr);
+    if (!prepared) throw Failure(modelPath + ": " + prepared.error().message + " (nothing written)");
 
     // Format everything first, so that an error leaves no file behind.
     std::vector<Output> outputs;
     const std::string counts =
         std::to_string(prepared->surfaces.size()) + " surfaces, " + std::to_string(prepared->curves.size()) + " curves";
-    const auto add = [&](const std::string& path, auto format, const std::string& what) -> bool {
-        if (path.empty()) return true;
+    const auto add = [&](const std::string& path, auto format, const std::string& what) {
+        if (path.empty()) return;
         CadExport cad = *prepared;
         cad.fileName = baseName(path);
         cad.timestamp = currentUtcTimestamp();
         auto text = format(cad);
-        if (!text) {
-            fail(path + ": " + text.error().message + " (nothing written)");
-            return false;
-        }
+        if (!text) throw Failure(path + ": " + text.error().message + " (nothing written)");
         outputs.push_back({path, std::move(*text), what + ", " + counts});
-        return true;
     };
-    if (!add(stepPath, formatStep, "STEP AP214") || !add(igesPath, formatIges, "IGES 5.3") ||
-        !add(objNurbsPath, formatObjNurbs, "OBJ free-form"))
-        return 1;
+    add(stepPath, formatStep, "STEP AP214");
+    add(igesPath, formatIges, "IGES 5.3");
+    add(objNurbsPath, formatObjNurbs, "OBJ free-form");
     if (!objPath.empty()) {
-        auto mesh = formatObjMesh(selectedModel(*model, ids), points);
-        if (!mesh) return fail(objPath + ": " + mesh.error().message + " (nothing written)");
+        auto mesh = formatObjMesh(selectedModel(model, ids), points);
+        if (!mesh) throw Failure(objPath + ": " + mesh.error().message + " (nothing written)");
         outputs.push_back({objPath, std::move(*mesh),
                            std::to_string(ids.size()) + " surfaces, " + std::to_string(points) + " x " +
                                std::to_string(points) + " points each"});
     }
     for (const Output& out : outputs) {
-        if (Status s = writeFileAtomically(out.path, out.text); !s) return fail(s.message());
+        check(writeFileAtomically(out.path, out.text));
         std::printf("wrote %s: %s\n", out.path.c_str(), out.summary.c_str());
     }
     return 0;

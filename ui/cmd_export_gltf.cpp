@@ -2,9 +2,9 @@
 // morph targets and a Live Link capture as a weights animation (core/anim/gltf_export.h). Reached
 // from `mimicface export` when --gltf is given (ui/cmd_export.cpp), with options of its own.
 
-#include "core/io/expression_file.h"
 #include "core/anim/gltf_export.h"
 #include "core/anim/livelink_csv.h"
+#include "core/io/expression_file.h"
 #include "core/io/zsm.h"
 #include "ui/cli/args.h"
 #include "ui/commands.h"
@@ -19,11 +19,6 @@ namespace {
 // The committed expression units, beside the generic face.
 std::string defaultExpressionFile() {
     return (std::filesystem::path(MIMICFACE_GENERIC_FACE_ZSM).parent_path() / "expressions.zex").string();
-}
-
-int fail(const std::string& message) {
-    std::fprintf(stderr, "mimicface export: %s\n", message.c_str());
-    return 1;
 }
 
 }  // namespace
@@ -55,52 +50,39 @@ int exportGltf(CommandArgs args) {
                   &animationPath);
     if (auto exit = parser.parse(args)) return *exit;
     int points = 0;
-    try {
-        if (out.empty()) throw UsageError("--gltf OUT.glb needs a path");
-        points = static_cast<int>(parseInteger(tess, "--tess", 2, 1024));
-        if (parser.given("expressions") && units.empty()) throw UsageError("--expressions: the list is empty");
-    } catch (const UsageError& e) {
-        std::fprintf(stderr, "mimicface export: %s\n\n%s", e.what(), parser.usage().c_str());
-        return kExitUsage;
-    }
+    if (out.empty()) throw UsageError("--gltf OUT.glb needs a path");
+    points = static_cast<int>(parseInteger(tess, "--tess", 2, 1024));
+    if (parser.given("expressions") && units.empty()) throw UsageError("--expressions: the list is empty");
     if (units.empty() && !animationPath.empty()) units = "all";
     if (expressionFile.empty()) expressionFile = defaultExpressionFile();
 
-    auto model = readZsm(modelPath);
-    if (!model) return fail(model.error().message);
+    auto model = take(readZsm(modelPath));
     GltfExportOptions options;
     options.pointsPerSide = points;
     std::optional<ExpressionSet> set;
     if (!units.empty()) {
         if (!std::filesystem::exists(expressionFile))
-            return fail(expressionFile +
-                        ": no such file (the expression units: mimicface build-expressions writes them)");
-        auto read = readExpressions(expressionFile, *model);
-        if (!read) return fail(read.error().message);
-        set = std::move(*read);
+            throw Failure(expressionFile +
+                          ": no such file (the expression units: mimicface build-expressions writes them)");
+        set = take(readExpressions(expressionFile, model));
         auto chosen = selectExpressionUnits(*set, units);
-        if (!chosen) {
-            std::fprintf(stderr, "mimicface export: --expressions: %s\n", chosen.error().message.c_str());
-            return kExitUsage;
-        }
+        if (!chosen) throw UsageError("--expressions: " + chosen.error().message);
         options.expressions = &*set;
         options.units = std::move(*chosen);
     }
     std::optional<LiveLinkCapture> capture;
     if (!animationPath.empty()) {
-        auto read = readLiveLinkCsv(animationPath);
-        if (!read) return fail(read.error().message);
-        capture = std::move(*read);
+        capture = take(readLiveLinkCsv(animationPath));
         options.animation = &capture->timeline;
         options.sampleTimes = capture->frameTimes;
         options.animationName = std::filesystem::path(animationPath).stem().string();
     }
     GltfSummary summary;
-    if (Status s = writeGltfBinary(out, *model, options, &summary); !s) return fail(out + ": " + s.message());
+    if (Status s = writeGltfBinary(out, model, options, &summary); !s) throw Failure(out + ": " + s.message());
     std::printf(
         "wrote %s: %zu surfaces, %zu vertices, %zu triangles (%zu welded, %zu at T-junctions), "
         "%zu morph targets, %zu keyframes, %zu bytes\n",
-        out.c_str(), model->features.size(), summary.vertices, summary.triangles, summary.weldedVertices,
+        out.c_str(), model.features.size(), summary.vertices, summary.triangles, summary.weldedVertices,
         summary.junctionVertices, summary.targets, summary.keyframes, summary.bytes);
     if (capture) {
         std::printf("animation %s: %d frames at %g fps, %d values clamped to [0, 1]\n", animationPath.c_str(),

@@ -25,10 +25,6 @@ std::string defaultScan() {
         .string();
 }
 
-int fail(const std::string& message) {
-    std::fprintf(stderr, "mimicface fidelity: %s\n", message.c_str());
-    return 1;
-}
 
 std::string surfaceName(const SurfaceModel& model, int id) {
     return id >= 0 && static_cast<size_t>(id) < model.features.size()
@@ -155,26 +151,21 @@ int runFidelity(CommandArgs args) {
     ScanFidelityOptions scanOptions;
     BoundaryContinuityOptions edgeOptions;
     double depth = 2;
-    try {
-        scanOptions.mapping.maxDistance = parseDouble(maxDistance, "--max-distance");
-        if (!(scanOptions.mapping.maxDistance > 0)) throw UsageError("--max-distance: expected a positive distance");
-        edgeOptions.touchingDistance = parseDouble(touching, "--touching");
-        if (!(edgeOptions.touchingDistance > 0)) throw UsageError("--touching: expected a positive distance");
-        edgeOptions.samplesPerSide = static_cast<int>(parseInteger(samples, "--samples", 1, 4096));
-        scanOptions.threads = static_cast<int>(parseInteger(threads, "--threads", 0, 256));
-        depth = parseDouble(cavityDepth, "--cavity-depth");
-        if (!(depth >= 0)) throw UsageError("--cavity-depth: expected a distance >= 0");
-    } catch (const UsageError& e) {
-        std::fprintf(stderr, "mimicface fidelity: %s\n\n%s", e.what(), parser.usage().c_str());
-        return kExitUsage;
-    }
+    scanOptions.mapping.maxDistance = parseDouble(maxDistance, "--max-distance");
+    if (!(scanOptions.mapping.maxDistance > 0)) throw UsageError("--max-distance: expected a positive distance");
+    edgeOptions.touchingDistance = parseDouble(touching, "--touching");
+    if (!(edgeOptions.touchingDistance > 0)) throw UsageError("--touching: expected a positive distance");
+    edgeOptions.samplesPerSide = static_cast<int>(parseInteger(samples, "--samples", 1, 4096));
+    scanOptions.threads = static_cast<int>(parseInteger(threads, "--threads", 0, 256));
+    depth = parseDouble(cavityDepth, "--cavity-depth");
+    if (!(depth >= 0)) throw UsageError("--cavity-depth: expected a distance >= 0");
     if (modelPath.empty()) modelPath = MIMICFACE_GENERIC_FACE_ZSM;
 
     const auto start = std::chrono::steady_clock::now();
     auto model = readZsm(modelPath);
-    if (!model) return fail(model.error().message);
+    if (!model) throw Failure(model.error().message);
     auto scan = readObj(scanPath);
-    if (!scan) return fail(scan.error().message);
+    if (!scan) throw Failure(scan.error().message);
     const std::vector<glm::dvec3> normals = vertexNormals(*scan);
     const std::vector<char> cavities = cavityVertices(*scan, normals, depth);
     const ScanFidelity scanFidelity = measureScanFidelity(*model, scan->vertices, normals, scanOptions, cavities);
@@ -187,7 +178,7 @@ int runFidelity(CommandArgs args) {
             std::snprintf(line, sizeof line, "%d,%d,%.9g\n", d.vertex, d.surface, d.distance);
             csv += line;
         }
-        if (Status s = writeFileAtomically(distancesPath, csv); !s) return fail(s.message());
+        if (Status s = writeFileAtomically(distancesPath, csv); !s) throw Failure(s.message());
     }
     if (json)
         writeJson(*model, scanFidelity, edges, seconds);

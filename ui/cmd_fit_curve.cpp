@@ -58,42 +58,27 @@ int runFitCurve(CommandArgs args) {
     if (auto exit = parser.parse(args)) return *exit;
 
     CurveFitOptions options;
-    try {
-        if (pointsPath.empty()) throw UsageError("--points FILE is required");
-        static constexpr const char* params[] = {"uniform", "chord", "centripetal"};
-        static constexpr const char* ends[] = {"thesis", "bessel", "natural", "tangents"};
-        options.parameterisation = *parseParameterisation(parseChoice(param, "--param", params));
-        options.end = *parseEndCondition(parseChoice(end, "--end", ends));
-        const bool tangents = options.end == EndCondition::Tangents;
-        if (tangents != parser.given("t0") || tangents != parser.given("t1"))
-            throw UsageError(tangents ? "--end tangents needs both --t0 and --t1"
-                                      : "--t0 and --t1 need --end tangents");
-        if (tangents) {
-            options.startDerivative = parseVec3(t0, "--t0");
-            options.endDerivative = parseVec3(t1, "--t1");
-        }
-        if (json && !zcmPath.empty()) throw UsageError("--json and --zcm are alternatives");
-    } catch (const UsageError& e) {
-        std::fprintf(stderr, "mimicface fit-curve: %s\n\n%s", e.what(), parser.usage().c_str());
-        return kExitUsage;
+    if (pointsPath.empty()) throw UsageError("--points FILE is required");
+    static constexpr const char* params[] = {"uniform", "chord", "centripetal"};
+    static constexpr const char* ends[] = {"thesis", "bessel", "natural", "tangents"};
+    options.parameterisation = *parseParameterisation(parseChoice(param, "--param", params));
+    options.end = *parseEndCondition(parseChoice(end, "--end", ends));
+    const bool tangents = options.end == EndCondition::Tangents;
+    if (tangents != parser.given("t0") || tangents != parser.given("t1"))
+        throw UsageError(tangents ? "--end tangents needs both --t0 and --t1" : "--t0 and --t1 need --end tangents");
+    if (tangents) {
+        options.startDerivative = parseVec3(t0, "--t0");
+        options.endDerivative = parseVec3(t1, "--t1");
     }
+    if (json && !zcmPath.empty()) throw UsageError("--json and --zcm are alternatives");
 
-    auto points = readPointList(pointsPath);
-    if (!points) {
-        std::fprintf(stderr, "mimicface fit-curve: %s\n", points.error().message.c_str());
-        return 1;
-    }
-    auto fit = interpolateCurve(*points, options);
-    if (!fit) {
-        std::fprintf(stderr, "mimicface fit-curve: %s: %s\n", pointsPath.c_str(), fit.error().message.c_str());
-        return 1;
-    }
+    auto points = take(readPointList(pointsPath));
+    auto fit = interpolateCurve(points, options);
+    if (!fit) throw Failure(pointsPath + ": " + fit.error().message);
     if (!zcmPath.empty()) {
-        const CurveModel model{{"MimicFace curve fitted through " + pointsPath}, {{CurveFeatureID{0}, "fitted curve", fit->curve}}};
-        if (Status s = writeZcm(zcmPath, model); !s) {
-            std::fprintf(stderr, "mimicface fit-curve: %s\n", s.message().c_str());
-            return 1;
-        }
+        const CurveModel model{{"MimicFace curve fitted through " + pointsPath},
+                               {{CurveFeatureID{0}, "fitted curve", fit->curve}}};
+        check(writeZcm(zcmPath, model));
         std::printf("wrote %s (%d control points, max residual %.3g)\n", zcmPath.c_str(), fit->curve.numControlPoints(),
                     fit->maxResidual);
     } else if (json) {

@@ -54,10 +54,6 @@ std::string shellQuote(const std::string& s) {
     return out + "'";
 }
 
-int fail(const std::string& message) {
-    std::fprintf(stderr, "mimicface play: %s\n", message.c_str());
-    return 1;
-}
 
 }  // namespace
 
@@ -87,37 +83,32 @@ int runPlay(CommandArgs args) {
     PlayerSettings settings;
     settings.computeGrid = 0;  // offline frames: the tessellation path, exact to the pixel at any size
     double fps = 0, start = 0, end = -1;
-    try {
-        if (outDir.empty()) throw UsageError("--out DIR is required");
-        std::tie(settings.width, settings.height) = parseSize(size);
-        auto v = parseView(view);
-        if (!v) throw UsageError("--view: " + v.error().message);
-        settings.view = *v;
-        settings.tessellation.fixedLevel =
-            tess == "adaptive" ? 0 : static_cast<int>(parseInteger(tess, "--tess", 1, 64));
-        if (!fpsText.empty()) fps = static_cast<double>(parseInteger(fpsText, "--fps", 1, 240));
-        start = parseDouble(startText, "--start");
-        if (!endText.empty()) end = parseDouble(endText, "--end");
-        if (start < 0 || (!endText.empty() && end <= start))
-            throw UsageError("--start and --end: need 0 <= start < end");
-    } catch (const UsageError& e) {
-        std::fprintf(stderr, "mimicface play: %s\n\n%s", e.what(), parser.usage().c_str());
-        return kExitUsage;
-    }
+    if (outDir.empty()) throw UsageError("--out DIR is required");
+    std::tie(settings.width, settings.height) = parseSize(size);
+    auto v = parseView(view);
+    if (!v) throw UsageError("--view: " + v.error().message);
+    settings.view = *v;
+    settings.tessellation.fixedLevel =
+        tess == "adaptive" ? 0 : static_cast<int>(parseInteger(tess, "--tess", 1, 64));
+    if (!fpsText.empty()) fps = static_cast<double>(parseInteger(fpsText, "--fps", 1, 240));
+    start = parseDouble(startText, "--start");
+    if (!endText.empty()) end = parseDouble(endText, "--end");
+    if (start < 0 || (!endText.empty() && end <= start))
+        throw UsageError("--start and --end: need 0 <= start < end");
     std::optional<std::string> ffmpeg;
     if (!video.empty() && !(ffmpeg = findOnPath("ffmpeg")))
-        return fail("--video needs ffmpeg, which is not on PATH (Debian: apt-get install ffmpeg); no frames rendered");
+        throw Failure("--video needs ffmpeg, which is not on PATH (Debian: apt-get install ffmpeg); no frames rendered");
 
     if (modelPath.empty()) modelPath = MIMICFACE_GENERIC_FACE_ZSM;
     if (expressionFile.empty()) expressionFile = (assetsDir() / "expressions.zex").string();
     auto model = readZsm(modelPath);
-    if (!model) return fail(model.error().message);
+    if (!model) throw Failure(model.error().message);
     if (!std::filesystem::exists(expressionFile))
-        return fail(expressionFile + ": no such file (the expression units: mimicface build-expressions writes them)");
+        throw Failure(expressionFile + ": no such file (the expression units: mimicface build-expressions writes them)");
     auto set = readExpressions(expressionFile, *model);
-    if (!set) return fail(set.error().message);
+    if (!set) throw Failure(set.error().message);
     auto capture = readLiveLinkCsv(capturePath);
-    if (!capture) return fail(capture.error().message);
+    if (!capture) throw Failure(capture.error().message);
     const Timeline& timeline = capture->timeline;
     const TimelineBinding binding = TimelineBinding::bind(timeline, *set);
     std::printf("capture %s: %d frames at %g fps%s, %.3f s, %d values clamped to [0, 1]\n", capturePath.c_str(),
@@ -132,26 +123,26 @@ int runPlay(CommandArgs args) {
     const int frames = std::max(1, static_cast<int>(std::ceil((end - start) * fps - 1e-9)));
 
     auto context = Context::create({validate, device, true});
-    if (!context) return fail(context.error().message);
+    if (!context) throw Failure(context.error().message);
     std::printf("device: %s\n", (*context)->deviceName().c_str());
     const std::vector<Surface<double>> surfaces = surfacesOf(*model);
     auto player = HeadlessPlayer::create(**context, surfaces, concatenatedDeltas(*set), settings);
-    if (!player) return fail(player.error().message);
+    if (!player) throw Failure(player.error().message);
 
     std::error_code ec;
     std::filesystem::create_directories(outDir, ec);
-    if (ec) return fail(outDir + ": cannot create the folder: " + ec.message());
+    if (ec) throw Failure(outDir + ": cannot create the folder: " + ec.message());
     std::vector<double> weights(set->units.size());
     for (int k = 0; k < frames; ++k) {
         const double t = start + k / fps;
-        if (Status s = binding.evaluate(timeline, t, EndMode::Clamp, weights); !s) return fail(s.message());
-        if (Status s = (*player)->setWeights(weights); !s) return fail(s.message());
+        if (Status s = binding.evaluate(timeline, t, EndMode::Clamp, weights); !s) throw Failure(s.message());
+        if (Status s = (*player)->setWeights(weights); !s) throw Failure(s.message());
         auto image = (*player)->render();
-        if (!image) return fail(image.error().message);
+        if (!image) throw Failure(image.error().message);
         char name[32];
         std::snprintf(name, sizeof name, "frame_%05d.png", k);
         const std::string path = (std::filesystem::path(outDir) / name).string();
-        if (Status s = writePng(path, image->width, image->height, image->rgba); !s) return fail(s.message());
+        if (Status s = writePng(path, image->width, image->height, image->rgba); !s) throw Failure(s.message());
     }
     std::printf("wrote %d frames (%dx%d, %g fps, %.3f s to %.3f s) to %s\n", frames, settings.width, settings.height,
                 fps, start, start + (frames - 1) / fps, outDir.c_str());
@@ -166,7 +157,7 @@ int runPlay(CommandArgs args) {
                                     " -i " + shellQuote((std::filesystem::path(outDir) / "frame_%05d.png").string()) +
                                     " -c:v libx264 -pix_fmt yuv420p -vf " +
                                     shellQuote("pad=ceil(iw/2)*2:ceil(ih/2)*2") + " " + shellQuote(video);
-        if (std::system(command.c_str()) != 0) return fail("ffmpeg failed: " + command);
+        if (std::system(command.c_str()) != 0) throw Failure("ffmpeg failed: " + command);
         std::printf("wrote %s\n", video.c_str());
     }
     return 0;

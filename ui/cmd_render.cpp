@@ -91,49 +91,35 @@ int runRender(CommandArgs args) {
     RenderRequest request;
     ViewSettings overlay;
     std::vector<ExpressionWeight> weights;
-    try {
-        if (out.empty()) throw UsageError("--out FILE.png is required");
-        const Size s = parseSize(size);
-        request.width = s.width;
-        request.height = s.height;
-        auto v = parseView(view);
-        if (!v) throw UsageError("--view: " + v.error().message);
-        request.view = *v;
-        request.tessellation.fixedLevel =
-            tess == "adaptive" ? 0 : static_cast<int>(parseInteger(tess, "--tess", 1, 64));
-        if (!wire.empty()) request.wireframePixels = static_cast<float>(parseDouble(wire, "--wire"));
-        overlay = parseShowList(show);
-        request.drawSurfaces = overlay.showSurfaces;
-        if (overlay.wireframe && wire.empty()) request.wireframePixels = 1.0f;
-        if (path != "tess" && path != "compute") throw UsageError("--path: '" + path + "' is not tess or compute");
-        request.computePath = path == "compute";
-        request.computeGrid = static_cast<int>(parseInteger(grid, "--grid", 2, 257));
-        if (parser.given("expression")) weights = parseExpressionWeights(expression);
-        if (parser.given("expressions") && !parser.given("expression"))
-            throw UsageError("--expressions needs --expression");
-    } catch (const UsageError& e) {
-        std::fprintf(stderr, "mimicface render: %s\n\n%s", e.what(), parser.usage().c_str());
-        return kExitUsage;
-    }
+    if (out.empty()) throw UsageError("--out FILE.png is required");
+    const Size s = parseSize(size);
+    request.width = s.width;
+    request.height = s.height;
+    auto v = parseView(view);
+    if (!v) throw UsageError("--view: " + v.error().message);
+    request.view = *v;
+    request.tessellation.fixedLevel =
+        tess == "adaptive" ? 0 : static_cast<int>(parseInteger(tess, "--tess", 1, 64));
+    if (!wire.empty()) request.wireframePixels = static_cast<float>(parseDouble(wire, "--wire"));
+    overlay = parseShowList(show);
+    request.drawSurfaces = overlay.showSurfaces;
+    if (overlay.wireframe && wire.empty()) request.wireframePixels = 1.0f;
+    if (path != "tess" && path != "compute") throw UsageError("--path: '" + path + "' is not tess or compute");
+    request.computePath = path == "compute";
+    request.computeGrid = static_cast<int>(parseInteger(grid, "--grid", 2, 257));
+    if (parser.given("expression")) weights = parseExpressionWeights(expression);
+    if (parser.given("expressions") && !parser.given("expression"))
+        throw UsageError("--expressions needs --expression");
     if (modelPath.empty()) {
         modelPath = MIMICFACE_GENERIC_FACE_ZSM;
-        if (!std::filesystem::exists(modelPath)) {
-            std::fprintf(stderr, "mimicface render: the generic face %s does not exist yet; give a MODEL.zsm\n",
-                         modelPath.c_str());
-            return 1;
-        }
+        if (!std::filesystem::exists(modelPath))
+            throw Failure("the generic face " + modelPath + " does not exist yet; give a MODEL.zsm");
     }
     auto model = readZsm(modelPath);
-    if (!model) {
-        std::fprintf(stderr, "mimicface render: %s\n", model.error().message.c_str());
-        return 1;
-    }
+    if (!model) throw Failure(model.error().message);
     if (!weights.empty()) {
         auto posed = poseWithExpressions(*model, expressionsPath, weights);
-        if (!posed) {
-            std::fprintf(stderr, "mimicface render: %s\n", posed.error().message.c_str());
-            return 1;
-        }
+        if (!posed) throw Failure(posed.error().message);
         model = std::move(*posed);
         std::printf("posed with %zu expression weights (CPU blend)\n", weights.size());
     }
@@ -144,17 +130,11 @@ int runRender(CommandArgs args) {
         if (overlay.showCurves) {
             const std::filesystem::path zcm = std::filesystem::path(modelPath).replace_extension(".zcm");
             auto read = readZcm(zcm.string());
-            if (!read) {
-                std::fprintf(stderr, "mimicface render: --show curves: %s\n", read.error().message.c_str());
-                return 1;
-            }
+            if (!read) throw Failure("--show curves: " + read.error().message);
             curves = std::move(*read);
         }
         auto document = FaceDocument::fromModels(*model, curves);
-        if (!document) {
-            std::fprintf(stderr, "mimicface render: %s\n", document.error().message.c_str());
-            return 1;
-        }
+        if (!document) throw Failure(document.error().message);
         const std::vector<char> all(size_t(document->logicalCount()), 1);
         OverlayGeometry g = buildOverlay(*document, Selection{}, overlay, all, -1, -1, -1);
         request.lines = std::move(g.lines);
@@ -164,20 +144,11 @@ int runRender(CommandArgs args) {
     }
 
     auto context = Context::create({validate, device, true});
-    if (!context) {
-        std::fprintf(stderr, "mimicface render: %s\n", context.error().message.c_str());
-        return 1;
-    }
+    if (!context) throw Failure(context.error().message);
     std::printf("device: %s\n", (*context)->deviceName().c_str());
     auto image = renderHeadless(**context, surfaces, request);
-    if (!image) {
-        std::fprintf(stderr, "mimicface render: %s\n", image.error().message.c_str());
-        return 1;
-    }
-    if (Status s = writePng(out, image->width, image->height, image->rgba); !s) {
-        std::fprintf(stderr, "mimicface render: %s\n", s.message().c_str());
-        return 1;
-    }
+    if (!image) throw Failure(image.error().message);
+    check(writePng(out, image->width, image->height, image->rgba));
     if (validate) {
         const ValidationReport& report = (*context)->validation();
         for (const std::string& m : report.messages) std::fprintf(stderr, "validation: %s\n", m.c_str());

@@ -1,5 +1,7 @@
 #include "core/io/model_text.h"
 
+#include "core/util/format.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -67,14 +69,95 @@ std::optional<std::vector<std::array<double, 4>>> placeEntries(std::vector<Entry
     return values;
 }
 
-void reportMissingFeatures(const std::vector<int>& missing, int count, const std::string& kind, char tag,
-                           int headerLine, text::ErrorList& errors) {
+void reportMissingFeatures(const std::vector<Definition>& definitions, const ModelFormat& format,
+                           const text::Declared& header, text::ErrorList& errors) {
+    std::vector<int> missing;
+    for (size_t id = 0; id < definitions.size(); ++id)
+        if (!definitions[id].line) missing.push_back(static_cast<int>(id));
     if (missing.empty()) return;
-    std::string message = "the header declares " + std::to_string(count) + " " + kind + "s, but " + kind + " " +
-                          std::to_string(missing.front()) + " has no '" + std::string(1, tag) + " " +
-                          std::to_string(missing.front()) + " DESCRIPTION' line";
+    const std::string kind = format.featureKind, tag(1, format.definitionTag);
+    std::string message = "the header declares " + std::to_string(header.value) + " " + kind + "s, but " + kind + " " +
+                          std::to_string(missing.front()) + " has no '" + tag + " " + std::to_string(missing.front()) +
+                          " DESCRIPTION' line";
     if (missing.size() > 1) message += " (" + std::to_string(missing.size()) + " " + kind + "s have none)";
-    errors.add(headerLine, message);
+    errors.add(header.line, message);
+}
+
+std::string ownerName(const ModelFormat& format, int id) {
+    return std::string(format.featureKind) + " " + std::to_string(id);
+}
+
+namespace {
+
+// "#, h, f, -, =, c and u": the tags a format's lines may carry.
+std::string tagList(const ModelFormat& format) {
+    std::string tags = std::string(1, format.headerTag) + format.definitionTag + std::string(format.dataTags);
+    std::string list = "#";
+    for (size_t k = 0; k < tags.size(); ++k) list += (k + 1 == tags.size() ? " and " : ", ") + std::string(1, tags[k]);
+    return list;
+}
+
+}  // namespace
+
+text::Declared readModelLines(std::string_view text, const ModelFormat& format, text::ErrorList& errors,
+                              std::vector<std::string>& comments, std::vector<Definition>& definitions,
+                              const std::function<std::optional<int>(text::Fields&)>& readHeader,
+                              const std::function<void(const text::TextLine&, text::Fields&, int id)>& readData) {
+    text::Declared header;
+    bool stopped = false;  // the header is wrong: nothing after it can be read
+    const std::string headerTag(1, format.headerTag);
+    const auto readLine = [&](const text::TextLine& line) {
+        if (stopped) return;
+        text::Fields fields(line, errors);
+        if (!header.given()) {
+            const std::optional<int> count = line.tag == format.headerTag ? readHeader(fields) : std::optional<int>();
+            if (line.tag != format.headerTag)
+                errors.add(line.number, "the first line that is not a comment must be '" +
+                                            std::string(format.headerForm) + "' (" + format.headerMeaning + ")");
+            if (!count) {
+                stopped = true;
+                return;
+            }
+            header = text::Declared{*count, line.number};
+            definitions.assign(static_cast<size_t>(*count), {});
+            return;
+        }
+        if (line.tag == format.headerTag)
+            return errors.add(line.number, "the " + headerTag + " line is given twice (first on line " +
+                                               std::to_string(header.line) + ")");
+        if (line.tag != format.definitionTag && format.dataTags.find(line.tag) == std::string_view::npos)
+            return errors.add(line.number, "unknown line type '" + std::string(1, line.tag) + "' (a " + format.name +
+                                               " file has " + tagList(format) + " lines)");
+        const auto id = fields.integer(std::string(format.featureKind) + " ID", 0, header.value - 1);
+        if (!id) return;
+        if (line.tag != format.definitionTag) return readData(line, fields, *id);
+        Definition& definition = definitions[static_cast<size_t>(*id)];
+        if (definition.line)
+            return errors.add(line.number, ownerName(format, *id) + " is defined twice (first on line " +
+                                               std::to_string(definition.line) + ")");
+        definition = {line.number, fields.rest()};
+    };
+    text::scanLines(text, readLine, [&](int, std::string_view comment) {
+        if (!header.given() && !stopped) comments.emplace_back(comment);
+    });
+    if (!stopped && !header.given())
+        errors.add(0, "no '" + std::string(format.headerForm) + "' line: this is not a " + format.name + " " +
+                          format.modelKind);
+    return header;
+}
+
+std::optional<double> positiveWeight(double weight, int line, const std::string& what, text::ErrorList& errors) {
+    if (weight > 0) return weight;
+    errors.add(line, what + " has weight " + formatNumber(weight) + ": weights must be > 0");
+    return std::nullopt;
+}
+
+void readKnot(const text::TextLine& line, text::Fields& fields, const std::string& what, int maxIndex,
+              std::vector<Entry>& knots) {
+    const auto index = fields.integer(what + " index", 0, maxIndex - 1);
+    if (!index) return;
+    const auto t = fields.number(what + " " + std::to_string(*index));
+    if (t && fields.finish()) knots.push_back(Entry{line.number, *index, 0, {*t, 0, 0, 0}});
 }
 
 }  // namespace mf::modeltext

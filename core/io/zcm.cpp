@@ -1,7 +1,7 @@
 #include "core/io/zcm.h"
 
-#include "core/util/atomic_file.h"
 #include "core/io/model_text.h"
+#include "core/util/atomic_file.h"
 
 #include <algorithm>
 
@@ -11,10 +11,10 @@ namespace {
 using namespace modeltext;
 using namespace text;
 
-// Everything read about one curve, before it is checked.
+constexpr ModelFormat kZcm{'h', "h NUM", "the number of curves", "ZCM", "curve model", 'f', "-=cu", "curve"};
+
+// Everything read about one curve after its definition line, before it is checked.
 struct CurveDraft {
-    int definitionLine = 0;  // its f line
-    std::string description;
     Declared controlPointCount, knotCount;
     std::vector<Entry> controlPoints, knots;
 };
@@ -24,64 +24,43 @@ public:
     explicit ZcmReader(const std::string& fileName) : errors_(fileName) {}
 
     Result<CurveModel> read(std::string_view text) {
-        scanLines(text, [this](const TextLine& line) { readLine(line); },
-                  [this](int, std::string_view comment) {
-                      if (!header_.given()) model_.comments.emplace_back(comment);
-                  });
-        if (!stopped_ && !header_.given()) errors_.add(0, "no 'h NUM' line: this is not a ZCM curve model");
-        if (!stopped_ && header_.given()) build();
+        const Declared header = readModelLines(
+            text, kZcm, errors_, model_.comments, definitions_,
+            [this](Fields& fields) -> std::optional<int> {
+                const auto n = fields.count("the curve count", kMaxFeatures);
+                if (!n || !fields.finish()) return std::nullopt;
+                drafts_.resize(static_cast<size_t>(*n));
+                return n;
+            },
+            [this](const TextLine& line, Fields& fields, int id) { readLine(line, fields, id); });
+        if (header.given()) {
+            reportMissingFeatures(definitions_, kZcm, header, errors_);
+            for (size_t id = 0; id < drafts_.size(); ++id)
+                if (definitions_[id].line) buildCurve(static_cast<int>(id), drafts_[id]);
+        }
         if (!errors_.empty()) return errors_.error();
         return std::move(model_);
     }
 
 private:
-    void readLine(const TextLine& line) {
-        if (stopped_) return;
-        Fields fields(line, errors_);
-        if (!header_.given()) return readHeader(line, fields);
-        if (line.tag == 'h') return errors_.add(line.number, "the h line is given twice (first on line " +
-                                                                 std::to_string(header_.line) + ")");
-        if (std::string_view("f-=cu").find(line.tag) == std::string_view::npos)
-            return errors_.add(line.number, "unknown line type '" + std::string(1, line.tag) +
-                                                "' (a ZCM file has #, h, f, -, =, c and u lines)");
-        const auto id = fields.integer("curve ID", 0, header_.value - 1);
-        if (!id) return;
-        CurveDraft& curve = drafts_[static_cast<size_t>(*id)];
-        const std::string owner = "curve " + std::to_string(*id);
+    void readLine(const TextLine& line, Fields& fields, int id) {
+        CurveDraft& curve = drafts_[static_cast<size_t>(id)];
+        const std::string owner = ownerName(kZcm, id);
         switch (line.tag) {
-        case 'f':
-            if (curve.definitionLine)
-                return errors_.add(line.number, owner + " is defined twice (first on line " +
-                                                    std::to_string(curve.definitionLine) + ")");
-            curve.definitionLine = line.number;
-            curve.description = fields.rest();
-            return;
-        case '-':
-        case '=': {
-            const bool points = line.tag == '-';
-            const std::string what = owner + (points ? " control point count" : " knot count");
-            const auto n = fields.count(what, points ? kMaxCurveControlPoints : kMaxKnots);
-            if (n && fields.finish()) declare(points ? curve.controlPointCount : curve.knotCount, *n, line.number, what, errors_);
-            return;
+            case '-':
+            case '=': {
+                const bool points = line.tag == '-';
+                const std::string what = owner + (points ? " control point count" : " knot count");
+                const auto n = fields.count(what, points ? kMaxCurveControlPoints : kMaxKnots);
+                if (n && fields.finish())
+                    declare(points ? curve.controlPointCount : curve.knotCount, *n, line.number, what, errors_);
+                return;
+            }
+            case 'c':
+                return readControlPoint(line, fields, owner, curve);
+            case 'u':
+                return readKnot(line, fields, owner + " knot", kMaxKnots, curve.knots);
         }
-        case 'c': return readControlPoint(line, fields, owner, curve);
-        case 'u': return readKnot(line, fields, owner, curve);
-        }
-    }
-
-    void readHeader(const TextLine& line, Fields& fields) {
-        if (line.tag != 'h') {
-            errors_.add(line.number, "the first line that is not a comment must be 'h NUM' (the number of curves)");
-            stopped_ = true;
-            return;
-        }
-        const auto n = fields.count("the curve count", kMaxFeatures);
-        if (!n || !fields.finish()) {
-            stopped_ = true;
-            return;
-        }
-        header_ = Declared{*n, line.number};
-        drafts_.resize(static_cast<size_t>(*n));
     }
 
     void readControlPoint(const TextLine& line, Fields& fields, const std::string& owner, CurveDraft& curve) {
@@ -96,32 +75,16 @@ private:
         if (fields.more()) {
             const auto weight = fields.number(what + " weight");
             if (!weight || !fields.finish()) return;
-            if (!(*weight > 0))
-                return errors_.add(line.number, what + " has weight " + formatNumber(*weight) + ": weights must be > 0");
-            w = *weight;
+            const auto positive = positiveWeight(*weight, line.number, what, errors_);
+            if (!positive) return;
+            w = *positive;
         }
         curve.controlPoints.push_back(Entry{line.number, *index, 0, {*x, *y, *z, w}});
     }
 
-    void readKnot(const TextLine& line, Fields& fields, const std::string& owner, CurveDraft& curve) {
-        const auto index = fields.integer(owner + " knot index", 0, kMaxKnots - 1);
-        if (!index) return;
-        const auto t = fields.number(owner + " knot " + std::to_string(*index));
-        if (t && fields.finish()) curve.knots.push_back(Entry{line.number, *index, 0, {*t, 0, 0, 0}});
-    }
-
-    void build() {
-        std::vector<int> undefined;
-        for (size_t id = 0; id < drafts_.size(); ++id)
-            if (!drafts_[id].definitionLine) undefined.push_back(static_cast<int>(id));
-        reportMissingFeatures(undefined, header_.value, "curve", 'f', header_.line, errors_);
-        for (size_t id = 0; id < drafts_.size(); ++id)
-            if (drafts_[id].definitionLine) buildCurve(static_cast<int>(id), drafts_[id]);
-    }
-
     void buildCurve(int id, CurveDraft& draft) {
-        const std::string owner = "curve " + std::to_string(id);
-        const int line = draft.definitionLine;
+        const std::string owner = ownerName(kZcm, id);
+        const int line = definitions_[static_cast<size_t>(id)].line;
         if (!draft.controlPointCount.given())
             errors_.add(line, owner + " has no '- " + std::to_string(id) + " NUM' line (its control point count)");
         if (!draft.knotCount.given())
@@ -130,32 +93,35 @@ private:
         const int n = draft.controlPointCount.value;
         const int order = draft.knotCount.value - n;
         if (!orderIsSupported(order))
-            return errors_.add(draft.knotCount.line, owner + " has " + std::to_string(draft.knotCount.value) + " knots for " +
-                                                         std::to_string(n) + " control points, so order " +
-                                                         std::to_string(order) + "; " + supportedOrders());
+            return errors_.add(draft.knotCount.line, owner + " has " + std::to_string(draft.knotCount.value) +
+                                                         " knots for " + std::to_string(n) +
+                                                         " control points, so order " + std::to_string(order) + "; " +
+                                                         supportedOrders());
         const auto points = placeEntries(std::move(draft.controlPoints), n, 1, draft.controlPointCount.line,
                                          {owner, "control point", false}, errors_);
         const auto knots = placeEntries(std::move(draft.knots), draft.knotCount.value, 1, draft.knotCount.line,
                                         {owner, "knot", false}, errors_);
         if (!points || !knots) return;
 
-        CurveFeature feature{static_cast<CurveFeatureID>(id), std::move(draft.description), {}};
+        CurveFeature feature{
+            static_cast<CurveFeatureID>(id), std::move(definitions_[static_cast<size_t>(id)].description), {}};
         Curve<double>& curve = feature.curve;
         curve.degree = order - 1;
         for (const auto& k : *knots) curve.knots.push_back(k[0]);
         for (const auto& p : *points) curve.controlPoints.push_back(homogeneous(Vec3<double>(p[0], p[1], p[2]), p[3]));
         if (Status s = validateKnots<double>(curve.knots, curve.degree, n); !s)
             return errors_.add(draft.knotCount.line, owner + " knots: " + s.message());
-        if (Status s = validateControlPoints<double>(curve.controlPoints, [](size_t i) { return "control point " + std::to_string(i); }); !s)
+        if (Status s = validateControlPoints<double>(curve.controlPoints,
+                                                     [](size_t i) { return "control point " + std::to_string(i); });
+            !s)
             return errors_.add(draft.controlPointCount.line, owner + " " + s.message());
         model_.features.push_back(std::move(feature));
     }
 
     ErrorList errors_;
     CurveModel model_;
-    Declared header_;
+    std::vector<Definition> definitions_;
     std::vector<CurveDraft> drafts_;
-    bool stopped_ = false;  // the header is wrong: nothing after it can be read
 };
 
 }  // namespace
@@ -183,7 +149,8 @@ Result<std::string> formatZcm(const CurveModel& model) {
             return Error{"curve " + std::to_string(feature.id) + " has " + std::to_string(c.numControlPoints()) +
                          " control points, over the reader's limit of " + std::to_string(kMaxCurveControlPoints)};
         const std::string id = std::to_string(feature.id);
-        const bool rational = std::any_of(c.controlPoints.begin(), c.controlPoints.end(), [](const Vec4<double>& p) { return p.w != 1.0; });
+        const bool rational = std::any_of(c.controlPoints.begin(), c.controlPoints.end(),
+                                          [](const Vec4<double>& p) { return p.w != 1.0; });
         out += "f " + id;
         if (!feature.description.empty()) out.append(" ").append(feature.description);
         out += "\n";
@@ -192,11 +159,13 @@ Result<std::string> formatZcm(const CurveModel& model) {
         for (size_t i = 0; i < c.controlPoints.size(); ++i) {
             const Vec4<double>& pw = c.controlPoints[i];
             const Vec3<double> p = cartesian(pw);
-            out += "c " + id + " " + std::to_string(i) + " " + formatNumber(p.x) + " " + formatNumber(p.y) + " " + formatNumber(p.z);
+            out += "c " + id + " " + std::to_string(i) + " " + formatNumber(p.x) + " " + formatNumber(p.y) + " " +
+                   formatNumber(p.z);
             if (rational) out.append(" ").append(formatNumber(pw.w));
             out += "\n";
         }
-        for (size_t i = 0; i < c.knots.size(); ++i) out += "u " + id + " " + std::to_string(i) + " " + formatNumber(c.knots[i]) + "\n";
+        for (size_t i = 0; i < c.knots.size(); ++i)
+            out += "u " + id + " " + std::to_string(i) + " " + formatNumber(c.knots[i]) + "\n";
     }
     return out;
 }

@@ -1,7 +1,7 @@
 #include "core/io/zsm.h"
 
-#include "core/util/atomic_file.h"
 #include "core/io/model_text.h"
+#include "core/util/atomic_file.h"
 
 #include <limits>
 
@@ -13,10 +13,11 @@ using namespace text;
 
 constexpr int kNumbersPerPoint = 4;  // the `d ID 4` line: X Y Z W
 
-// Everything read about one surface, before it is checked.
+constexpr ModelFormat kZsm{
+    'f', "f NUM DESCRIPTION", "the number of surfaces", "ZSM", "surface model", 's', "rcdo*|>-^", "surface"};
+
+// Everything read about one surface after its definition line, before it is checked.
 struct SurfaceDraft {
-    int definitionLine = 0;  // its s line
-    std::string description;
     Declared rows, cols, dimension, order, uKnotCount, vKnotCount;
     std::vector<Entry> controlPoints, uKnots, vKnots;
 };
@@ -26,78 +27,62 @@ public:
     explicit ZsmReader(const std::string& fileName) : errors_(fileName) {}
 
     Result<SurfaceModel> read(std::string_view text) {
-        scanLines(text, [this](const TextLine& line) { readLine(line); },
-                  [this](int, std::string_view comment) {
-                      if (!header_.given()) model_.comments.emplace_back(comment);
-                  });
-        if (!stopped_ && !header_.given()) errors_.add(0, "no 'f NUM DESCRIPTION' line: this is not a ZSM surface model");
-        if (!stopped_ && header_.given()) build();
+        const Declared header = readModelLines(
+            text, kZsm, errors_, model_.comments, definitions_,
+            [this](Fields& fields) -> std::optional<int> {
+                const auto n = fields.count("the surface count", kMaxFeatures);
+                if (!n) return std::nullopt;
+                model_.countDescription = fields.rest();
+                drafts_.resize(static_cast<size_t>(*n));
+                return n;
+            },
+            [this](const TextLine& line, Fields& fields, int id) { readLine(line, fields, id); });
+        if (header.given()) {
+            reportMissingFeatures(definitions_, kZsm, header, errors_);
+            for (size_t id = 0; id < drafts_.size(); ++id)
+                if (definitions_[id].line) buildSurface(static_cast<int>(id), drafts_[id]);
+        }
         if (!errors_.empty()) return errors_.error();
         return std::move(model_);
     }
 
 private:
-    void readLine(const TextLine& line) {
-        if (stopped_) return;
-        Fields fields(line, errors_);
-        if (!header_.given()) return readHeader(line, fields);
-        if (line.tag == 'f') return errors_.add(line.number, "the f line is given twice (first on line " +
-                                                                 std::to_string(header_.line) + ")");
-        if (std::string_view("srcdo*|>-^").find(line.tag) == std::string_view::npos)
-            return errors_.add(line.number, "unknown line type '" + std::string(1, line.tag) +
-                                                "' (a ZSM file has #, f, s, r, c, d, o, *, |, >, - and ^ lines)");
-        const auto id = fields.integer("surface ID", 0, header_.value - 1);
-        if (!id) return;
-        SurfaceDraft& surface = drafts_[static_cast<size_t>(*id)];
-        const std::string owner = "surface " + std::to_string(*id);
+    void readLine(const TextLine& line, Fields& fields, int id) {
+        SurfaceDraft& surface = drafts_[static_cast<size_t>(id)];
+        const std::string owner = ownerName(kZsm, id);
+        constexpr int kMaxKnots = kMaxNetSide + kMaxOrder;
         switch (line.tag) {
-        case 's':
-            if (surface.definitionLine)
-                return errors_.add(line.number, owner + " is defined twice (first on line " +
-                                                    std::to_string(surface.definitionLine) + ")");
-            surface.definitionLine = line.number;
-            surface.description = fields.rest();
-            return;
-        case 'r': return readCount(line, fields, owner + " row count", kMaxNetSide, surface.rows);
-        case 'c': return readCount(line, fields, owner + " column count", kMaxNetSide, surface.cols);
-        case '|': return readCount(line, fields, owner + " u knot count", kMaxNetSide + kMaxOrder, surface.uKnotCount);
-        case '-': return readCount(line, fields, owner + " v knot count", kMaxNetSide + kMaxOrder, surface.vKnotCount);
-        case 'd': {
-            const auto n = fields.integer(owner + " dimension", 0, std::numeric_limits<int>::max());
-            if (!n || !fields.finish()) return;
-            if (*n != kNumbersPerPoint)
-                return errors_.add(line.number, owner + " dimension is " + std::to_string(*n) +
-                                                    ": ZSM control points have 4 numbers (X Y Z W)");
-            return declare(surface.dimension, *n, line.number, owner + " dimension", errors_);
+            case 'r':
+                return readCount(line, fields, owner + " row count", kMaxNetSide, surface.rows);
+            case 'c':
+                return readCount(line, fields, owner + " column count", kMaxNetSide, surface.cols);
+            case '|':
+                return readCount(line, fields, owner + " u knot count", kMaxKnots, surface.uKnotCount);
+            case '-':
+                return readCount(line, fields, owner + " v knot count", kMaxKnots, surface.vKnotCount);
+            case 'd': {
+                const auto n = fields.integer(owner + " dimension", 0, std::numeric_limits<int>::max());
+                if (!n || !fields.finish()) return;
+                if (*n != kNumbersPerPoint)
+                    return errors_.add(line.number, owner + " dimension is " + std::to_string(*n) +
+                                                        ": ZSM control points have 4 numbers (X Y Z W)");
+                return declare(surface.dimension, *n, line.number, owner + " dimension", errors_);
+            }
+            case 'o': {
+                const auto n = fields.integer(owner + " order", 0, std::numeric_limits<int>::max());
+                if (!n || !fields.finish()) return;
+                if (!orderIsSupported(*n))
+                    return errors_.add(line.number,
+                                       owner + " has order " + std::to_string(*n) + "; " + supportedOrders());
+                return declare(surface.order, *n, line.number, owner + " order", errors_);
+            }
+            case '*':
+                return readControlPoint(line, fields, owner, surface);
+            case '>':
+                return readKnot(line, fields, owner + " u knot", kMaxKnots, surface.uKnots);
+            case '^':
+                return readKnot(line, fields, owner + " v knot", kMaxKnots, surface.vKnots);
         }
-        case 'o': {
-            const auto n = fields.integer(owner + " order", 0, std::numeric_limits<int>::max());
-            if (!n || !fields.finish()) return;
-            if (!orderIsSupported(*n))
-                return errors_.add(line.number, owner + " has order " + std::to_string(*n) + "; " + supportedOrders());
-            return declare(surface.order, *n, line.number, owner + " order", errors_);
-        }
-        case '*': return readControlPoint(line, fields, owner, surface);
-        case '>': return readKnot(line, fields, owner + " u knot", surface.uKnots);
-        case '^': return readKnot(line, fields, owner + " v knot", surface.vKnots);
-        }
-    }
-
-    void readHeader(const TextLine& line, Fields& fields) {
-        if (line.tag != 'f') {
-            errors_.add(line.number,
-                        "the first line that is not a comment must be 'f NUM DESCRIPTION' (the number of surfaces)");
-            stopped_ = true;
-            return;
-        }
-        const auto n = fields.count("the surface count", kMaxFeatures);
-        if (!n) {
-            stopped_ = true;
-            return;
-        }
-        header_ = Declared{*n, line.number};
-        model_.countDescription = fields.rest();
-        drafts_.resize(static_cast<size_t>(*n));
     }
 
     void readCount(const TextLine& line, Fields& fields, const std::string& what, int max, Declared& d) {
@@ -117,44 +102,27 @@ private:
             if (!v) return;
             value[static_cast<size_t>(k)] = *v;
         }
-        if (!fields.finish()) return;
-        if (!(value[3] > 0))
-            return errors_.add(line.number, what + " has weight " + formatNumber(value[3]) + ": weights must be > 0");
+        if (!fields.finish() || !positiveWeight(value[3], line.number, what, errors_)) return;
         surface.controlPoints.push_back(Entry{line.number, *row, *col, value});
     }
 
-    void readKnot(const TextLine& line, Fields& fields, const std::string& what, std::vector<Entry>& knots) {
-        const auto index = fields.integer(what + " index", 0, kMaxNetSide + kMaxOrder - 1);
-        if (!index) return;
-        const auto t = fields.number(what + " " + std::to_string(*index));
-        if (t && fields.finish()) knots.push_back(Entry{line.number, *index, 0, {*t, 0, 0, 0}});
-    }
-
-    void build() {
-        std::vector<int> undefined;
-        for (size_t id = 0; id < drafts_.size(); ++id)
-            if (!drafts_[id].definitionLine) undefined.push_back(static_cast<int>(id));
-        reportMissingFeatures(undefined, header_.value, "surface", 's', header_.line, errors_);
-        for (size_t id = 0; id < drafts_.size(); ++id)
-            if (drafts_[id].definitionLine) buildSurface(static_cast<int>(id), drafts_[id]);
-    }
-
     // Reports a setting line that the surface lacks; true when it is there.
-    bool require(const Declared& d, int id, const SurfaceDraft& draft, const char* tag, const char* meaning) {
+    bool require(const Declared& d, int id, const char* tag, const char* meaning) {
         if (d.given()) return true;
-        errors_.add(draft.definitionLine, "surface " + std::to_string(id) + " has no '" + tag + " " +
-                                              std::to_string(id) + " NUM' line (its " + meaning + ")");
+        errors_.add(definitions_[static_cast<size_t>(id)].line, "surface " + std::to_string(id) + " has no '" + tag +
+                                                                    " " + std::to_string(id) + " NUM' line (its " +
+                                                                    meaning + ")");
         return false;
     }
 
     void buildSurface(int id, SurfaceDraft& draft) {
-        const std::string owner = "surface " + std::to_string(id);
-        bool complete = require(draft.rows, id, draft, "r", "row count");
-        complete &= require(draft.cols, id, draft, "c", "column count");
-        complete &= require(draft.dimension, id, draft, "d", "dimension, 4");
-        complete &= require(draft.order, id, draft, "o", "order");
-        complete &= require(draft.uKnotCount, id, draft, "|", "u knot count");
-        complete &= require(draft.vKnotCount, id, draft, "-", "v knot count");
+        const std::string owner = ownerName(kZsm, id);
+        bool complete = require(draft.rows, id, "r", "row count");
+        complete &= require(draft.cols, id, "c", "column count");
+        complete &= require(draft.dimension, id, "d", "dimension, 4");
+        complete &= require(draft.order, id, "o", "order");
+        complete &= require(draft.uKnotCount, id, "|", "u knot count");
+        complete &= require(draft.vKnotCount, id, "-", "v knot count");
         if (!complete) return;
         const int rows = draft.rows.value, cols = draft.cols.value;
         const auto points = placeEntries(std::move(draft.controlPoints), rows, cols, draft.rows.line,
@@ -165,7 +133,8 @@ private:
                                          {owner, "v knot", false}, errors_);
         if (!points || !uKnots || !vKnots) return;
 
-        SurfaceFeature feature{static_cast<SurfaceFeatureID>(id), std::move(draft.description), {}};
+        SurfaceFeature feature{
+            static_cast<SurfaceFeatureID>(id), std::move(definitions_[static_cast<size_t>(id)].description), {}};
         Surface<double>& s = feature.surface;
         s.degreeU = s.degreeV = draft.order.value - 1;
         s.rows = rows;
@@ -185,9 +154,8 @@ private:
 
     ErrorList errors_;
     SurfaceModel model_;
-    Declared header_;
+    std::vector<Definition> definitions_;
     std::vector<SurfaceDraft> drafts_;
-    bool stopped_ = false;  // the header is wrong: nothing after it can be read
 };
 
 }  // namespace

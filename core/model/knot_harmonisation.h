@@ -1,7 +1,6 @@
 #pragma once
-// Identical boundary representations across a network of patches (issue 3: "adjacent surfaces
-// share an identical boundary representation: zero gap by construction"; DESIGN.md, "crack-free
-// by construction").
+// Identical boundary representations across a network of patches, so that neighbours meet with
+// zero gap by construction (docs/ARCHITECTURE.md, convention 7).
 //
 // Two patches whose sides run along the same curve over a common parameter range have the same
 // boundary *curve* there, but their control points along it agree only if their knots there are

@@ -2,7 +2,7 @@
 // Logical control points: a control point that sits on a boundary shared by several surfaces (and
 // by a curve of the curve model) is stored once per feature but is one point to the user. Edits
 // and expression deltas act on logical points so that shared boundaries stay identical, which is
-// what keeps the face watertight (DESIGN.md, "crack-free by construction").
+// what keeps the face watertight (docs/ARCHITECTURE.md, convention 7, "crack-free by construction").
 //
 // Copies are found geometrically: stored points whose Cartesian positions lie within a tolerance
 // of each other and whose weights are equal within the same relative tolerance. This works for

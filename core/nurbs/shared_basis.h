@@ -1,5 +1,5 @@
 // Span search and B-spline basis functions with derivatives, written once in the subset of C++
-// and GLSL that both compile (DESIGN.md convention 1). The CPU evaluator includes it through
+// and GLSL that both compile (docs/ARCHITECTURE.md, convention 1). The CPU evaluator includes it through
 // core/nurbs/basis.h, where every function is a template on the scalar; shaders include it with
 //   #extension GL_GOOGLE_include_directive : require
 //   #define MF_KNOTS_PARAM int knotBase              // how a function receives its knot vector,

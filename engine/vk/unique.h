@@ -1,6 +1,6 @@
 #pragma once
-// Move-only owners of Vulkan objects (DESIGN.md convention 4): each object has exactly one owner,
-// which destroys it; members are destroyed in reverse order of declaration.
+// Move-only owners of Vulkan objects (docs/ARCHITECTURE.md, convention 4): each object has exactly
+// one owner, which destroys it; members are destroyed in reverse order of declaration.
 
 #include <vulkan/vulkan.h>
 

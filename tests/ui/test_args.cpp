@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+using namespace mf;
 using namespace mf::cli;
 
 namespace {
@@ -25,7 +26,7 @@ TEST_CASE("options, flags and positionals parse", "[cli][args]") {
     CHECK(p.given("mode"));
 }
 
-TEST_CASE("usage errors return exit code 2, --help returns 0", "[cli][args]") {
+TEST_CASE("a bad command line throws UsageError, --help returns 0", "[cli][args]") {
     std::string input, mode;
     bool json = false;
     auto parser = [&] {
@@ -35,15 +36,32 @@ TEST_CASE("usage errors return exit code 2, --help returns 0", "[cli][args]") {
         p.flag("json", "JSON output", &json);
         return p;
     };
-    CHECK(parser().parse(words({"a", "--bogus"})) == kExitUsage);
-    CHECK(parser().parse(words({"a", "-x"})) == kExitUsage);
-    CHECK(parser().parse(words({})) == kExitUsage);               // missing INPUT
-    CHECK(parser().parse(words({"a", "b"})) == kExitUsage);       // unexpected argument
-    CHECK(parser().parse(words({"a", "--mode"})) == kExitUsage);  // missing value
-    CHECK(parser().parse(words({"a", "--json=1"})) == kExitUsage);
-    CHECK(parser().parse(words({"a", "--json", "--json"})) == kExitUsage);
+    CHECK_THROWS_WITH(parser().parse(words({"a", "--bogus"})), "unknown option --bogus");
+    CHECK_THROWS_WITH(parser().parse(words({"a", "-x"})), "unknown option -x");
+    CHECK_THROWS_WITH(parser().parse(words({})), "missing INPUT");
+    CHECK_THROWS_WITH(parser().parse(words({"a", "b"})), "unexpected argument 'b'");
+    CHECK_THROWS_WITH(parser().parse(words({"a", "--mode"})), "option --mode needs a value M");
+    CHECK_THROWS_WITH(parser().parse(words({"a", "--json=1"})), "option --json takes no value");
+    CHECK_THROWS_WITH(parser().parse(words({"a", "--json", "--json"})), "option --json given twice");
     CHECK(parser().parse(words({"--help"})) == 0);
     CHECK(parser().usage().find("--mode M") != std::string::npos);
+}
+
+TEST_CASE("runCommand turns usage errors and failures into exit codes 2 and 1", "[cli][args]") {
+    CHECK(runCommand("demo", [] { return 0; }) == 0);
+    CHECK(runCommand("demo", [] { return 3; }) == 3);
+    CHECK(runCommand("demo", []() -> int { throw UsageError("--n: 'x' is not an integer"); }) == kExitUsage);
+    CHECK(runCommand("demo", []() -> int { throw Failure("face.zsm: no such file"); }) == kExitFailure);
+    CHECK(runCommand("demo", [] { return take(Result<int>(7)); }) == 7);
+    CHECK(runCommand("demo", [] { return take(Result<int>(Error{"bad"})); }) == kExitFailure);
+    CHECK(runCommand("demo", [] {
+              check(Status{});
+              return 0;
+          }) == 0);
+    CHECK(runCommand("demo", [] {
+              check(Status(Error{"bad"}));
+              return 0;
+          }) == kExitFailure);
 }
 
 TEST_CASE("value converters reject malformed values", "[cli][args]") {

@@ -97,13 +97,21 @@ std::optional<int> ArgParser::parse(std::span<const std::string> args) {
             return 0;
         }
     }
-    try {
-        parseOrThrow(args);
-    } catch (const UsageError& e) {
-        std::fprintf(stderr, "mimicface %s: %s\n\n%s", command_.c_str(), e.what(), usage().c_str());
-        return kExitUsage;
-    }
+    parseOrThrow(args);
     return std::nullopt;
+}
+
+int runCommand(const std::string& command, const std::function<int()>& run) {
+    try {
+        return run();
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "mimicface %s: %s\n(mimicface %s --help lists the options)\n", command.c_str(), e.what(),
+                     command.c_str());
+        return kExitUsage;
+    } catch (const Failure& e) {
+        std::fprintf(stderr, "mimicface %s: %s\n", command.c_str(), e.what());
+        return kExitFailure;
+    }
 }
 
 double parseDouble(const std::string& text, const std::string& what) {

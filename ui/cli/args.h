@@ -1,10 +1,17 @@
 #pragma once
 // A small command-line parser for mimicface's subcommands: positionals, --options with values
-// (--name VALUE or --name=VALUE) and --flags. Unknown options, missing values and bad numbers are
-// usage errors (exit code 2); --help prints the command's usage (exit code 0).
+// (--name VALUE or --name=VALUE) and --flags; --help prints the command's usage (exit code 0).
+//
+// The one convention of every subcommand for errors: a bad command line (unknown options, missing
+// values, bad numbers) throws UsageError, exit code 2; anything that fails once the arguments are
+// good (a missing file, a malformed model, no Vulkan device) throws Failure, exit code 1. Only
+// runCommand (ui/main.cpp's dispatch) prints them, as "mimicface COMMAND: message".
+
+#include "core/util/result.h"
 
 #include <glm/vec3.hpp>
 
+#include <functional>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -13,12 +20,32 @@
 
 namespace mf::cli {
 
-// Thrown for a bad command line; main prints it with the command's usage and exits with 2.
 struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+struct Failure : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+inline constexpr int kExitFailure = 1;
 inline constexpr int kExitUsage = 2;
+
+// The value of a result, or a Failure with its error's message.
+template <class T>
+T take(Result<T> result) {
+    if (!result) throw Failure(result.error().message);
+    return std::move(*result);
+}
+
+// Nothing, or a Failure with the status' message.
+inline void check(const Status& status) {
+    if (!status) throw Failure(status.message());
+}
+
+// Runs a subcommand: its exit code, or the exit code of the UsageError or Failure it threw, which is
+// printed to stderr as "mimicface COMMAND: message".
+int runCommand(const std::string& command, const std::function<int()>& run);
 
 class ArgParser {
 public:
@@ -28,8 +55,8 @@ public:
     void option(std::string name, std::string valueName, std::string help, std::string* out);
     void flag(std::string name, std::string help, bool* out);
 
-    // Parses args (without the program and command names). Returns an exit code when the command
-    // must stop now (0 after --help, 2 after a usage error, both already printed), else nullopt.
+    // Parses args (without the program and command names): 0 after --help (the usage printed), else
+    // nullopt; a bad command line throws UsageError.
     std::optional<int> parse(std::span<const std::string> args);
 
     // Whether an option was given on the command line.
