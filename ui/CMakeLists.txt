@@ -13,7 +13,9 @@ add_executable(mimicface
   cmd_bench.cpp
   cmd_bench_gpu.cpp
   cmd_build_generic.cpp
+  build_units.cpp
   cmd_build_expressions.cpp
+  cmd_build_identities.cpp
   cmd_render.cpp
   cmd_export.cpp
   expression_args.cpp

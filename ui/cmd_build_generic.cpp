@@ -5,6 +5,7 @@
 #include "core/io/landmarks.h"
 #include "core/mesh/obj_mesh.h"
 #include "core/io/png_writer.h"
+#include "core/io/surface_landmarks_file.h"
 #include "core/io/zcm.h"
 #include "core/io/zsm.h"
 #include "core/model/curve_plot.h"
@@ -32,7 +33,8 @@ int runBuildGeneric(CommandArgs args) {
                      "listed in the segmentation file, and written to DIR/generic_face.zcm. The 21 surface\n"
                      "features are Coons patches of pieces of those curves (the topology file) whose interior\n"
                      "control points are then fitted to the scan by least squares (boundaries fixed), written to\n"
-                     "DIR/generic_face.zsm, and the edges along which they meet to DIR/generic_face_edges.txt.\n"
+                     "DIR/generic_face.zsm, the edges along which they meet to DIR/generic_face_edges.txt, and the\n"
+                     "68 landmarks as surface points to DIR/generic_face_landmarks.txt.\n"
                      "The output depends only on the inputs' contents: rebuilding gives identical bytes.");
     parser.option("scan", "OBJ", "the scan mesh, e.g. assets/third_party/ict-face/neutral_face.obj (required)",
                   &scanPath);
@@ -88,6 +90,12 @@ int runBuildGeneric(CommandArgs args) {
     for (const SharedEdge& e : edges) worstGap = std::max(worstGap, e.gap);
     std::printf("wrote %s: %zu surfaces; %s: %zu shared edges, largest G0 gap %.3g cm\n", zsmPath.c_str(),
                 surfaces->model.features.size(), edgesPath.c_str(), edges.size(), worstGap);
+
+    const std::string landmarksOut = (std::filesystem::path(outDir) / "generic_face_landmarks.txt").string();
+    const SurfaceLandmarks onSurfaces{kGenericLandmarkComments,
+                                      take(findSurfaceLandmarks(surfaces->model, *scan, *landmarks))};
+    check(writeSurfaceLandmarks(landmarksOut, onSurfaces));
+    std::printf("wrote %s: %zu landmarks on the surfaces\n", landmarksOut.c_str(), onSurfaces.points.size());
 
     double sum2 = 0;
     size_t used = 0;

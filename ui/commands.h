@@ -25,6 +25,7 @@ int runDetect(CommandArgs args);
 int runDetectEval(CommandArgs args);
 int runBuildGeneric(CommandArgs args);
 int runBuildExpressions(CommandArgs args);
+int runBuildIdentities(CommandArgs args);
 int runFidelity(CommandArgs args);
 int runEdit(CommandArgs args);  // the editor window
 

@@ -20,6 +20,8 @@ constexpr Command kCommands[] = {
     {"fit-curve", "Fit a cubic NURBS curve through data points (reverse computation)", mf::cli::runFitCurve},
     {"build-generic", "Build the generic face (ZCM curves, ZSM surfaces) from a scan and its segmentation",
      mf::cli::runBuildGeneric},
+    {"build-identities", "Fit the identity units (control-net deltas) to the ICT Face Model's identity modes",
+     mf::cli::runBuildIdentities},
     {"build-expressions", "Fit the expression units (control-net deltas) to a scan's expression shapes",
      mf::cli::runBuildExpressions},
     {"fidelity", "Measure a surface model against a scan (RMS, max) and its boundaries (G0, G1)", mf::cli::runFidelity},

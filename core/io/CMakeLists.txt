@@ -9,6 +9,9 @@ add_library(mimicface_io STATIC
   zcm.cpp
   zsm.cpp
   expression_file.cpp
+  identity_file.cpp
+  surface_landmarks_file.cpp
+  proportions_file.cpp
   feature_selection.cpp
   cad_export.cpp
   step_text.cpp

@@ -21,6 +21,10 @@ add_library(mimicface_model STATIC
   expression_pose.cpp
   arkit_names.cpp
   generic_expressions.cpp
+  generic_identities.cpp
+  surface_landmarks.cpp
+  proportions.cpp
+  identity_space.cpp
 )
 target_include_directories(mimicface_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mimicface_model PUBLIC mimicface_mesh)

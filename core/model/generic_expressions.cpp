@@ -10,6 +10,13 @@
 
 namespace mf {
 
+const std::vector<std::string> kExpressionShapeComments = {
+    "ICT-FaceKit expression shapes (ICT Face Model Light, MIT License, Copyright (c) 2020 USC Institute for",
+    "Creative Technologies; see LICENSE beside this file) as displacements of neutral_face.obj's vertices,",
+    "written by mimicface build-expressions --write-displacements from the 53 expression OBJ files.",
+    "v VERTEX DX DY DZ: in steps of 1e-4 cm, covered vertices only (the face region, r ranges).",
+};
+
 ExpressionFitOptions genericExpressionFitOptions() {
     ExpressionFitOptions options;
     options.smoothness = 0.01;

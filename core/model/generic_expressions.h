@@ -14,6 +14,9 @@
 
 namespace mf {
 
+// The comments of the committed shape file (assets/third_party/ict-face/expressions_displacements.txt).
+extern const std::vector<std::string> kExpressionShapeComments;
+
 // The generic face's fit: smoothness 0.01, the mouth line closed (the lips stay joined), deltas
 // under 10 um zero, rounded to 1e-10 cm.
 ExpressionFitOptions genericExpressionFitOptions();

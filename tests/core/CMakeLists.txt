@@ -42,6 +42,7 @@ add_executable(core_tests
   model/test_knot_harmonisation.cpp
   util/test_envelope_cholesky.cpp
   io/test_expression_file.cpp
+  io/test_identity_file.cpp
   mesh/test_scan_displacements.cpp
   model/test_expression_fit.cpp
   model/test_expression_pose.cpp

@@ -2,6 +2,7 @@
 #include "core/io/landmarks.h"
 #include "core/mesh/obj_mesh.h"
 #include "core/io/zcm.h"
+#include "core/io/surface_landmarks_file.h"
 #include "core/io/zsm.h"
 #include "core/model/generic_surfaces.h"
 #include "core/model/shared_points.h"
@@ -59,6 +60,26 @@ TEST_CASE("generic face: the committed ZSM, ZCM and edge list are build-generic'
     auto edges = readTextFile(kAssets + "/generic_face_edges.txt");
     REQUIRE(edges.ok());
     CHECK(*edges == formatSharedEdges(sharedEdges(built().surfaces)));
+}
+
+TEST_CASE("generic face: the committed landmarks are build-generic's, each near its scan vertex",
+          "[model][generic-face][assets]") {
+    const test::GenericFaceInputs& in = test::genericFaceInputs();
+    auto found = findSurfaceLandmarks(built().surfaces.model, in.scan, in.landmarks);
+    REQUIRE(found.ok());
+    REQUIRE(found->size() == 68);
+    auto committed = readTextFile(kAssets + "/generic_face_landmarks.txt");
+    REQUIRE(committed.ok());
+    CHECK(*committed == formatSurfaceLandmarks({kGenericLandmarkComments, *found}));
+    for (size_t i = 0; i < found->size(); ++i) {
+        INFO("landmark " << i);
+        const glm::dvec3 vertex = in.scan.vertices[static_cast<size_t>(in.landmarks[i])];
+        // The inner lips' landmarks (60-67) lie in the mouth's slit, which the lips span.
+        CHECK(glm::distance(pointOn(built().surfaces.model, (*found)[i]), vertex) < (i >= 60 ? 0.35 : 0.15));
+    }
+    // The inner lips part with the lips.
+    for (int i : {61, 62, 63}) CHECK((*found)[static_cast<size_t>(i)].surface == sfUpperLip);
+    for (int i : {65, 66, 67}) CHECK((*found)[static_cast<size_t>(i)].surface == sfLowerLip);
 }
 
 TEST_CASE("generic face: 21 valid bicubic surfaces of table 5.4", "[model][generic-face][assets]") {

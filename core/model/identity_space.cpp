@@ -1,0 +1,190 @@
+#include "core/model/identity_space.h"
+
+#include "core/nurbs/homogeneous.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace mf {
+namespace {
+
+// The surface with control points `deltas` (weights 1) in place of its own: S(u, v) of it is the
+// displacement the deltas make at (u, v) on a polynomial surface.
+Surface<double> deltaSurface(const Surface<double>& s, const DeltaNet& deltas) {
+    Surface<double> d = s;
+    for (size_t k = 0; k < d.controlPoints.size(); ++k)
+        d.controlPoints[k] = homogeneous(Vec3<double>(deltas[k].x, deltas[k].y, deltas[k].z), 1.0);
+    return d;
+}
+
+// The Cholesky factor L (lower, row-major n x n) of the symmetric positive definite a; false if not.
+bool choleskyFactor(std::vector<double>& a, int n) {
+    for (int j = 0; j < n; ++j) {
+        double d = a[static_cast<size_t>(j * n + j)];
+        for (int k = 0; k < j; ++k) d -= a[static_cast<size_t>(j * n + k)] * a[static_cast<size_t>(j * n + k)];
+        if (!(d > 0)) return false;
+        const double l = std::sqrt(d);
+        a[static_cast<size_t>(j * n + j)] = l;
+        for (int i = j + 1; i < n; ++i) {
+            double s = a[static_cast<size_t>(i * n + j)];
+            for (int k = 0; k < j; ++k) s -= a[static_cast<size_t>(i * n + k)] * a[static_cast<size_t>(j * n + k)];
+            a[static_cast<size_t>(i * n + j)] = s / l;
+        }
+    }
+    return true;
+}
+
+void choleskySolve(const std::vector<double>& l, int n, std::vector<double>& b) {
+    for (int i = 0; i < n; ++i) {
+        double s = b[static_cast<size_t>(i)];
+        for (int k = 0; k < i; ++k) s -= l[static_cast<size_t>(i * n + k)] * b[static_cast<size_t>(k)];
+        b[static_cast<size_t>(i)] = s / l[static_cast<size_t>(i * n + i)];
+    }
+    for (int i = n - 1; i >= 0; --i) {
+        double s = b[static_cast<size_t>(i)];
+        for (int k = i + 1; k < n; ++k) s -= l[static_cast<size_t>(k * n + i)] * b[static_cast<size_t>(k)];
+        b[static_cast<size_t>(i)] = s / l[static_cast<size_t>(i * n + i)];
+    }
+}
+
+}  // namespace
+
+Result<IdentitySpace> IdentitySpace::create(const SurfaceModel& generic, const ExpressionSet& units,
+                                            std::vector<SurfacePoint> landmarks) {
+    if (units.units.empty()) return Error{"the identity space has no units"};
+    for (const ExpressionUnit& unit : units.units) {
+        if (unit.surfaceDeltas.size() != generic.features.size())
+            return Error{"identity unit '" + unit.name + "' has " + std::to_string(unit.surfaceDeltas.size()) +
+                         " delta nets for the face's " + std::to_string(generic.features.size()) + " surfaces"};
+        for (size_t s = 0; s < generic.features.size(); ++s)
+            if (unit.surfaceDeltas[s].size() != generic.features[s].surface.controlPoints.size())
+                return Error{"identity unit '" + unit.name + "' does not fit surface " + std::to_string(s) + "'s net"};
+    }
+    for (const SurfacePoint& p : landmarks)
+        if (p.surface < 0 || static_cast<size_t>(p.surface) >= generic.features.size())
+            return Error{"a landmark lies on surface " + std::to_string(p.surface) + ", which the face lacks"};
+    IdentitySpace space;
+    space.generic_ = generic;
+    space.units_ = units;
+    space.landmarks_ = std::move(landmarks);
+    for (const SurfacePoint& p : space.landmarks_) space.genericLandmarks_.push_back(pointOn(generic, p));
+    for (const ExpressionUnit& unit : units.units) {
+        std::vector<glm::dvec3> d;
+        for (const SurfacePoint& p : space.landmarks_) {
+            const size_t s = static_cast<size_t>(p.surface);
+            d.push_back(surfacePoint(deltaSurface(generic.features[s].surface, unit.surfaceDeltas[s]), p.u, p.v));
+        }
+        space.landmarkDerivatives_.push_back(std::move(d));
+    }
+    // The Gram matrix of the units over every stored control point, for the projection.
+    const int n = space.modes();
+    std::vector<double> gram(static_cast<size_t>(n * n), 0.0);
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j <= i; ++j) {
+            double sum = 0;
+            for (size_t s = 0; s < generic.features.size(); ++s) {
+                const DeltaNet& a = units.units[static_cast<size_t>(i)].surfaceDeltas[s];
+                const DeltaNet& b = units.units[static_cast<size_t>(j)].surfaceDeltas[s];
+                for (size_t k = 0; k < a.size(); ++k) sum += a[k].x * b[k].x + a[k].y * b[k].y + a[k].z * b[k].z;
+            }
+            gram[static_cast<size_t>(i * n + j)] = gram[static_cast<size_t>(j * n + i)] = sum;
+        }
+    if (!choleskyFactor(gram, n)) return Error{"the identity units are linearly dependent"};
+    space.gramFactor_ = std::move(gram);
+    return space;
+}
+
+SurfaceModel IdentitySpace::face(std::span<const double> w) const {
+    SurfaceModel out = generic_;
+    for (size_t i = 0; i < w.size() && i < units_.units.size(); ++i) {
+        if (w[i] == 0) continue;
+        for (size_t s = 0; s < out.features.size(); ++s) {
+            std::vector<Vec4<double>>& points = out.features[s].surface.controlPoints;
+            const DeltaNet& d = units_.units[i].surfaceDeltas[s];
+            for (size_t k = 0; k < points.size(); ++k)
+                points[k] = homogeneous(cartesian(points[k]) + w[i] * Vec3<double>(d[k].x, d[k].y, d[k].z), points[k].w);
+        }
+    }
+    return out;
+}
+
+std::vector<glm::dvec3> IdentitySpace::landmarks(std::span<const double> w) const {
+    std::vector<glm::dvec3> out = genericLandmarks_;
+    for (size_t i = 0; i < w.size() && i < landmarkDerivatives_.size(); ++i)
+        for (size_t l = 0; l < out.size(); ++l) out[l] += w[i] * landmarkDerivatives_[i][l];
+    return out;
+}
+
+Result<IdentitySpace::Projection> IdentitySpace::project(const SurfaceModel& face) const {
+    if (face.features.size() != generic_.features.size())
+        return Error{"the face has " + std::to_string(face.features.size()) + " surfaces, the identity space " +
+                     std::to_string(generic_.features.size())};
+    std::vector<std::vector<glm::dvec3>> offset(face.features.size());
+    for (size_t s = 0; s < face.features.size(); ++s) {
+        const auto& points = face.features[s].surface.controlPoints;
+        const auto& base = generic_.features[s].surface.controlPoints;
+        if (points.size() != base.size())
+            return Error{"surface " + std::to_string(s) + " has a " + std::to_string(points.size()) +
+                         "-point net, the identity space's has " + std::to_string(base.size())};
+        for (size_t k = 0; k < points.size(); ++k) offset[s].push_back(cartesian(points[k]) - cartesian(base[k]));
+    }
+    const int n = modes();
+    Projection out;
+    out.weights.assign(static_cast<size_t>(n), 0.0);
+    for (int i = 0; i < n; ++i)
+        for (size_t s = 0; s < offset.size(); ++s) {
+            const DeltaNet& d = units_.units[static_cast<size_t>(i)].surfaceDeltas[s];
+            for (size_t k = 0; k < d.size(); ++k)
+                out.weights[static_cast<size_t>(i)] += glm::dot(glm::dvec3(d[k]), offset[s][k]);
+        }
+    choleskySolve(gramFactor_, n, out.weights);
+    double sum2 = 0;
+    size_t count = 0;
+    for (size_t s = 0; s < offset.size(); ++s)
+        for (size_t k = 0; k < offset[s].size(); ++k) {
+            glm::dvec3 r = offset[s][k];
+            for (int i = 0; i < n; ++i)
+                r -= out.weights[static_cast<size_t>(i)] * glm::dvec3(units_.units[static_cast<size_t>(i)].surfaceDeltas[s][k]);
+            const double e = glm::length(r);
+            sum2 += e * e, ++count;
+            out.residualMax = std::max(out.residualMax, e);
+        }
+    out.residualRms = count ? std::sqrt(sum2 / static_cast<double>(count)) : 0.0;
+    double w2 = 0;
+    for (double w : out.weights) w2 += w * w;
+    out.mahalanobis = std::sqrt(w2);
+    return out;
+}
+
+Result<std::vector<double>> IdentitySpace::changeMeasurement(std::span<const double> w, const Measurement& m,
+                                                             double deltaCm) const {
+    std::vector<double> out(static_cast<size_t>(modes()), 0.0);
+    std::copy_n(w.begin(), std::min(w.size(), out.size()), out.begin());
+    const double target = measure(m, landmarks(out)) + deltaCm;
+    std::vector<double> gradient(out.size());
+    for (int iteration = 0; iteration < 20; ++iteration) {
+        const std::vector<glm::dvec3> at = landmarks(out);
+        const double error = target - measure(m, at);
+        if (std::abs(error) <= 1e-6) return out;
+        double norm2 = 0;
+        for (size_t i = 0; i < out.size(); ++i) {
+            gradient[i] = measureDerivative(m, at, landmarkDerivatives_[i]);
+            norm2 += gradient[i] * gradient[i];
+        }
+        if (!(norm2 > 1e-18)) return Error{"the identity units cannot change " + m.name};
+        for (size_t i = 0; i < out.size(); ++i) out[i] += error * gradient[i] / norm2;
+    }
+    return Error{m.name + " does not reach a change of " + std::to_string(deltaCm) + " cm in the identity space"};
+}
+
+double implausibleMahalanobis(int modes) {
+    // The chi distribution's 99.9th percentile by the Wilson-Hilferty approximation of chi^2:
+    // k (1 - 2/(9k) + z sqrt(2/(9k)))^3 with z = 3.0902 (the normal's 99.9th percentile).
+    const double k = modes, z = 3.0902;
+    const double c = 1 - 2 / (9 * k) + z * std::sqrt(2 / (9 * k));
+    return std::sqrt(k * c * c * c);
+}
+
+}  // namespace mf
