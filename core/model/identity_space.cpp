@@ -179,6 +179,19 @@ Result<std::vector<double>> IdentitySpace::changeMeasurement(std::span<const dou
     return Error{m.name + " does not reach a change of " + std::to_string(deltaCm) + " cm in the identity space"};
 }
 
+std::vector<double> randomIdentityWeights(unsigned long long seed, double sigma, int modes) {
+    std::mt19937_64 engine(seed);
+    // A uniform double in (0, 1] from the engine's top 53 bits.
+    const auto uniform = [&engine] { return (static_cast<double>(engine() >> 11) + 1.0) / 9007199254740992.0; };
+    std::vector<double> w;
+    while (static_cast<int>(w.size()) < modes) {
+        const double r = std::sqrt(-2.0 * std::log(uniform())), angle = 6.283185307179586 * uniform();
+        w.push_back(sigma * r * std::cos(angle));
+        if (static_cast<int>(w.size()) < modes) w.push_back(sigma * r * std::sin(angle));
+    }
+    return w;
+}
+
 double implausibleMahalanobis(int modes) {
     // The chi distribution's 99.9th percentile by the Wilson-Hilferty approximation of chi^2:
     // k (1 - 2/(9k) + z sqrt(2/(9k)))^3 with z = 3.0902 (the normal's 99.9th percentile).

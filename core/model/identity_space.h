@@ -9,6 +9,7 @@
 #include "core/model/proportions.h"
 #include "core/model/surface_landmarks.h"
 
+#include <random>
 #include <span>
 #include <vector>
 
@@ -57,6 +58,10 @@ private:
     std::vector<std::vector<glm::dvec3>> landmarkDerivatives_;  // [mode][landmark]
     std::vector<double> gramFactor_;  // Cholesky factor of the units' Gram matrix, modes x modes, lower
 };
+
+// Identity weights drawn from N(0, sigma^2), one per mode, the same for the same seed: Box-Muller on
+// std::mt19937_64, whose output the C++ standard fixes (std::normal_distribution's is not).
+std::vector<double> randomIdentityWeights(unsigned long long seed, double sigma, int modes);
 
 // The threshold past which a face's weights are implausible: |w| of a face drawn from the prior
 // exceeds it with probability 0.001 (the chi distribution with `modes` degrees of freedom).

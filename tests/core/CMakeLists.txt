@@ -47,6 +47,7 @@ add_executable(core_tests
   model/test_expression_fit.cpp
   model/test_expression_pose.cpp
   model/test_generic_expressions.cpp
+  model/test_generic_identities.cpp
   model/test_fidelity.cpp
 )
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR})
@@ -59,6 +60,9 @@ target_compile_definitions(core_tests PRIVATE MIMICFACE_ASSETS_DIR="${PROJECT_SO
 # workplace has them, the ICT-FaceKit OBJ files the committed expression shapes were made from.
 target_compile_definitions(core_tests PRIVATE MIMICFACE_IO_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/io/data"
                            MIMICFACE_EXPRESSION_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/io/expression_corpus")
+if(EXISTS ${PROJECT_SOURCE_DIR}/../shared/data/ict-face/identities)
+  target_compile_definitions(core_tests PRIVATE MIMICFACE_ICT_IDENTITIES_DIR="${PROJECT_SOURCE_DIR}/../shared/data/ict-face/identities")
+endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/../shared/data/ict-face/expressions)
   target_compile_definitions(core_tests PRIVATE MIMICFACE_ICT_EXPRESSIONS_DIR="${PROJECT_SOURCE_DIR}/../shared/data/ict-face/expressions")
 endif()
