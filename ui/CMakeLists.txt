@@ -16,6 +16,7 @@ add_executable(mimicface
   build_units.cpp
   cmd_build_expressions.cpp
   cmd_build_identities.cpp
+  cmd_shape.cpp
   cmd_render.cpp
   cmd_export.cpp
   expression_args.cpp

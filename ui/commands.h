@@ -26,6 +26,8 @@ int runDetectEval(CommandArgs args);
 int runBuildGeneric(CommandArgs args);
 int runBuildExpressions(CommandArgs args);
 int runBuildIdentities(CommandArgs args);
+int runShape(CommandArgs args);       // ui/cmd_shape.cpp
+int runRandomFace(CommandArgs args);
 int runFidelity(CommandArgs args);
 int runEdit(CommandArgs args);  // the editor window
 

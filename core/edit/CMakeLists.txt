@@ -2,6 +2,8 @@
 # screen <-> world math, edit scripts). No Vulkan, no window.
 add_library(mimicface_edit STATIC
   changed_ranges.cpp
+  identity_edit.cpp
+  shape_space.cpp
   face_document.cpp
   mirror.cpp
   edit_history.cpp

@@ -51,10 +51,14 @@ private:
             return errors_.add(line.number, "unknown line type '" + std::string(1, line.tag) +
                                                 "' (a surface landmark file has #, n and l lines)");
         const auto index = fields.integer("landmark index", 0, count_.value - 1);
-        const auto surface =
-            index ? fields.integer("surface ID", 0, static_cast<int>(model_.features.size()) - 1) : std::nullopt;
-        if (!surface) return;
+        if (!index) return;
         const std::string what = "landmark " + std::to_string(*index);
+        int& first = lines_[static_cast<size_t>(*index)];
+        if (first)
+            return errors_.add(line.number, what + " is given twice (first on line " + std::to_string(first) + ")");
+        first = line.number;  // a line with a wrong value is reported as such, not as missing
+        const auto surface = fields.integer("surface ID", 0, static_cast<int>(model_.features.size()) - 1);
+        if (!surface) return;
         const auto u = fields.number(what + " U");
         const auto v = u ? fields.number(what + " V") : std::nullopt;
         if (!v || !fields.finish()) return;
@@ -64,10 +68,6 @@ private:
                                                 ") is outside surface " + std::to_string(*surface) + "'s domain [" +
                                                 formatNumber(s.uStart()) + ", " + formatNumber(s.uEnd()) + "] x [" +
                                                 formatNumber(s.vStart()) + ", " + formatNumber(s.vEnd()) + "]");
-        int& first = lines_[static_cast<size_t>(*index)];
-        if (first)
-            return errors_.add(line.number, what + " is given twice (first on line " + std::to_string(first) + ")");
-        first = line.number;
         out_.points[static_cast<size_t>(*index)] = {*surface, *u, *v};
     }
 

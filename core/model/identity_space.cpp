@@ -1,6 +1,7 @@
 #include "core/model/identity_space.h"
 
 #include "core/nurbs/homogeneous.h"
+#include "core/util/format.h"
 
 #include <glm/geometric.hpp>
 
@@ -158,25 +159,50 @@ Result<IdentitySpace::Projection> IdentitySpace::project(const SurfaceModel& fac
     return out;
 }
 
-Result<std::vector<double>> IdentitySpace::changeMeasurement(std::span<const double> w, const Measurement& m,
-                                                             double deltaCm) const {
-    std::vector<double> out(static_cast<size_t>(modes()), 0.0);
-    std::copy_n(w.begin(), std::min(w.size(), out.size()), out.begin());
-    const double target = measure(m, landmarks(out)) + deltaCm;
-    std::vector<double> gradient(out.size());
+Result<std::vector<double>> IdentitySpace::changeMeasurement(std::span<const glm::dvec3> landmarks,
+                                                             std::span<const double> w, const Measurement& target,
+                                                             double deltaCm, std::span<const Measurement> held) const {
+    const size_t n = static_cast<size_t>(modes());
+    std::vector<const Measurement*> constrained = {&target};
+    for (const Measurement& m : held)
+        if (m.name != target.name) constrained.push_back(&m);
+    const size_t c = constrained.size();
+    std::vector<double> goal(c);
+    for (size_t k = 0; k < c; ++k) goal[k] = measure(*constrained[k], landmarks) + (k == 0 ? deltaCm : 0.0);
+
+    std::vector<double> out(n, 0.0);
+    std::copy_n(w.begin(), std::min(w.size(), n), out.begin());
+    std::vector<glm::dvec3> at(landmarks.begin(), landmarks.end());
+    std::vector<double> gradients(c * n), normal(c * c), residual(c);
     for (int iteration = 0; iteration < 20; ++iteration) {
-        const std::vector<glm::dvec3> at = landmarks(out);
-        const double error = target - measure(m, at);
-        if (std::abs(error) <= 1e-6) return out;
-        double norm2 = 0;
-        for (size_t i = 0; i < out.size(); ++i) {
-            gradient[i] = measureDerivative(m, at, landmarkDerivatives_[i]);
-            norm2 += gradient[i] * gradient[i];
+        for (size_t l = 0; l < at.size(); ++l) {
+            at[l] = landmarks[l];
+            for (size_t i = 0; i < n; ++i) {
+                const double dw = out[i] - (i < w.size() ? w[i] : 0.0);
+                if (dw != 0) at[l] += dw * landmarkDerivatives_[i][l];
+            }
         }
-        if (!(norm2 > 1e-18)) return Error{"the identity units cannot change " + m.name};
-        for (size_t i = 0; i < out.size(); ++i) out[i] += error * gradient[i] / norm2;
+        double worst = 0;
+        for (size_t k = 0; k < c; ++k) {
+            residual[k] = goal[k] - measure(*constrained[k], at);
+            worst = std::max(worst, std::abs(residual[k]));
+            for (size_t i = 0; i < n; ++i) gradients[k * n + i] = measureDerivative(*constrained[k], at, landmarkDerivatives_[i]);
+        }
+        if (worst <= 1e-6) return out;
+        // The minimum-norm step of G dw = r: dw = G^T (G G^T)^-1 r.
+        for (size_t a = 0; a < c; ++a)
+            for (size_t b = 0; b < c; ++b) {
+                double sum = 0;
+                for (size_t i = 0; i < n; ++i) sum += gradients[a * n + i] * gradients[b * n + i];
+                normal[a * c + b] = sum;
+            }
+        if (!choleskyFactor(normal, static_cast<int>(c)))
+            return Error{"the identity units cannot change " + target.name + " while holding the other measurements"};
+        choleskySolve(normal, static_cast<int>(c), residual);
+        for (size_t i = 0; i < n; ++i)
+            for (size_t k = 0; k < c; ++k) out[i] += gradients[k * n + i] * residual[k];
     }
-    return Error{m.name + " does not reach a change of " + std::to_string(deltaCm) + " cm in the identity space"};
+    return Error{target.name + " does not reach a change of " + formatNumber(deltaCm) + " cm in the identity space"};
 }
 
 std::vector<double> randomIdentityWeights(unsigned long long seed, double sigma, int modes) {

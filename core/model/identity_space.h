@@ -42,11 +42,16 @@ public:
     };
     Result<Projection> project(const SurfaceModel& face) const;
 
-    // The weights that change `m` by deltaCm from weights w at the least prior cost: the smallest
-    // change |w' - w| that does it (steps along the measurement's gradient, as it is not linear in
-    // w, until within 1e-6 cm). Refuses a measurement that the units cannot change.
-    Result<std::vector<double>> changeMeasurement(std::span<const double> w, const Measurement& m,
-                                                  double deltaCm) const;
+    // The weights that change `target` by deltaCm at the least prior cost, the smallest change
+    // |w' - w|, while the measurements `held` stay as they are (none: the others follow the target as
+    // the space correlates them; a wider nose then comes with a wider face). The measurements are not
+    // linear in w: Newton steps of the minimum-norm solution of the linearised constraints, until
+    // every one is within 1e-6 cm. `landmarks` are the face's at weights w (landmarks(w), or those of
+    // a face the space holds up to free edits: the units move them alike). Refuses a change the units
+    // cannot make.
+    Result<std::vector<double>> changeMeasurement(std::span<const glm::dvec3> landmarks, std::span<const double> w,
+                                                  const Measurement& target, double deltaCm,
+                                                  std::span<const Measurement> held = {}) const;
 
 private:
     IdentitySpace() = default;

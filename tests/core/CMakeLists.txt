@@ -43,6 +43,8 @@ add_executable(core_tests
   util/test_envelope_cholesky.cpp
   io/test_expression_file.cpp
   io/test_identity_file.cpp
+  io/test_proportions_file.cpp
+  io/test_surface_landmarks_file.cpp
   mesh/test_scan_displacements.cpp
   model/test_expression_fit.cpp
   model/test_expression_pose.cpp

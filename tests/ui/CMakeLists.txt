@@ -223,3 +223,23 @@ mimicface_cli_test(NAME render.compute-path EXIT 0 MATCH "validation: 0 errors"
 mimicface_cli_test(NAME render.bad-show EXIT 2 MATCH "--show: 'hair' is not surfaces, curves, net, points, axes or wire"
                    COMMAND render --out x.png --show surfaces,hair)
 mimicface_cli_test(NAME render.bad-path EXIT 2 MATCH "--path: 'ray' is not tess or compute" COMMAND render --out x.png --path ray)
+
+# shape and random-face: the identity space (README "Shaping a face").
+mimicface_cli_test(NAME shape.identity EXIT 0 MATCH "\"identity\":\\[1,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\\],\"measurements\":{\"nose_width\":{\"before_cm\":"
+                   COMMAND shape ${face}/generic_face.zsm --identity 0=1 --out ${CMAKE_CURRENT_BINARY_DIR}/shaped.zsm --json)
+mimicface_cli_test(NAME shape.proportion EXIT 0 MATCH "nose_width +2.506 cm -> +3.006 cm"
+                   COMMAND shape ${face}/generic_face.zsm --proportion nose_width=0.5 --out ${CMAKE_CURRENT_BINARY_DIR}/wider.zsm)
+mimicface_cli_test(NAME shape.unknown-proportion EXIT 2 MATCH "--proportion: unknown measurement 'nose_wide' \\(known: nose_width, "
+                   COMMAND shape ${face}/generic_face.zsm --proportion nose_wide=0.5 --out ${CMAKE_CURRENT_BINARY_DIR}/never.zsm)
+mimicface_cli_test(NAME shape.nan-weight EXIT 2 MATCH "--identity weight of mode 3: 'nan' is not a finite number"
+                   COMMAND shape ${face}/generic_face.zsm --identity 3=nan --out ${CMAKE_CURRENT_BINARY_DIR}/never.zsm)
+mimicface_cli_test(NAME shape.bad-mode EXIT 2 MATCH "--identity mode: 100 is outside \\[0, 99\\]"
+                   COMMAND shape ${face}/generic_face.zsm --identity 100=1 --out ${CMAKE_CURRENT_BINARY_DIR}/never.zsm)
+mimicface_cli_test(NAME shape.no-out EXIT 2 MATCH "--out FACE.zsm is required" COMMAND shape ${face}/generic_face.zsm)
+mimicface_cli_test(NAME shape.missing-model EXIT 1 MATCH "/no/such.zsm: no such file"
+                   COMMAND shape /no/such.zsm --identity 0=1 --out ${CMAKE_CURRENT_BINARY_DIR}/never.zsm)
+mimicface_cli_test(NAME random-face.json EXIT 0 MATCH "\"seed\":3,\"sigma\":0.5,\"identity\":\\[[-0-9.e]+(,[-0-9.e]+)*\\],\"plausibility\":{\"mahalanobis\":"
+                   COMMAND random-face --seed 3 --sigma 0.5 --out ${CMAKE_CURRENT_BINARY_DIR}/random.zsm --json)
+mimicface_cli_test(NAME random-face.no-seed EXIT 2 MATCH "--seed N is required" COMMAND random-face --out x.zsm)
+mimicface_cli_test(NAME random-face.bad-sigma EXIT 2 MATCH "--sigma: -1 is outside \\[0, 3\\]"
+                   COMMAND random-face --seed 1 --sigma -1 --out x.zsm)

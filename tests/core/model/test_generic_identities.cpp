@@ -3,6 +3,7 @@
 // and the identity space built on them: landmarks, projection, random faces.
 
 #include "core/io/identity_file.h"
+#include "core/io/proportions_file.h"
 #include "core/io/surface_landmarks_file.h"
 #include "core/io/zsm.h"
 #include "core/mesh/scan_displacements.h"
@@ -191,4 +192,56 @@ TEST_CASE("identity space: random weights are N(0, sigma^2)", "[model][identitie
     CHECK(std::sqrt(sum2 / n) == Approx(2.0).epsilon(0.03));
     // The chi distribution's 99.9th percentile for 100 modes: sqrt(149.449) = 12.225.
     CHECK(implausibleMahalanobis(100) == Approx(12.225).epsilon(0.001));
+}
+
+namespace {
+
+const Proportions& proportions() {
+    static const Proportions p = [] {
+        auto read = readProportions(kAssets + "/proportions.txt");
+        if (!read) FAIL(read.error().message);
+        return std::move(*read);
+    }();
+    return p;
+}
+
+// A measurement on the ICT mesh's own landmark vertices.
+double measureMesh(const Measurement& m, const std::vector<glm::dvec3>& mesh) {
+    std::vector<glm::dvec3> landmarks;
+    for (int v : test::genericFaceInputs().landmarks) landmarks.push_back(mesh[static_cast<size_t>(v)]);
+    return measure(m, landmarks);
+}
+
+}  // namespace
+
+TEST_CASE("identity space: nose width +0.5 cm widens the ICT mesh of the new weights by 0.5 cm, the rest held",
+          "[model][identities][assets]") {
+    const IdentitySpace& s = space();
+    const Proportions& p = proportions();
+    const int nose = p.findMeasurement("nose_width");
+    REQUIRE(nose >= 0);
+    const Measurement& width = p.measurements[static_cast<size_t>(nose)];
+    const std::vector<double> zero(100, 0.0);
+    const std::vector<glm::dvec3> at = s.landmarks(zero);
+
+    // Held: the other measurements stay; the mesh of the weights agrees with the NURBS face.
+    auto held = s.changeMeasurement(at, zero, width, 0.5, p.measurements);
+    REQUIRE(held.ok());
+    const std::vector<double> before = measureAll(p, at), after = measureAll(p, s.landmarks(*held));
+    CHECK(after[static_cast<size_t>(nose)] - before[static_cast<size_t>(nose)] == Approx(0.5).margin(1e-6));
+    for (size_t m = 0; m < before.size(); ++m)
+        if (static_cast<int>(m) != nose) CHECK(after[m] == Approx(before[m]).margin(1e-5));
+    const double meshChange = measureMesh(width, ictMesh(*held)) - measureMesh(width, ictMesh(zero));
+    CHECK(meshChange == Approx(0.5).margin(0.05));
+    double norm = 0;
+    for (double w : *held) norm += w * w;
+    CHECK(std::sqrt(norm) < implausibleMahalanobis(100));
+
+    // Followed: the least-cost direction alone is cheaper and moves the correlated measurements.
+    auto followed = s.changeMeasurement(at, zero, width, 0.5);
+    REQUIRE(followed.ok());
+    double followedNorm = 0;
+    for (double w : *followed) followedNorm += w * w;
+    CHECK(followedNorm < norm);
+    CHECK(measureMesh(width, ictMesh(*followed)) - measureMesh(width, ictMesh(zero)) == Approx(0.5).margin(0.05));
 }
