@@ -72,6 +72,65 @@ std::vector<int> EditHistory::affectedPoints(std::span<const int> targets) const
     return out;
 }
 
+Status EditHistory::setSoftSelection(const SoftSelection& soft) {
+    if (Status s = checkSoftRadius(soft.radius); !s) return s;
+    soft_ = soft;
+    return {};
+}
+
+void EditHistory::setCreases(std::vector<std::pair<int, int>> creases) {
+    creases_ = std::move(creases);
+    graph_.reset();
+}
+
+const SurfaceGraph& EditHistory::graph() const {
+    if (!graph_) graph_ = SurfaceGraph::build(*document_, creases_);
+    return *graph_;
+}
+
+std::vector<EditHistory::Moved> EditHistory::moves(std::span<const int> targets) const {
+    const MirrorMap& mirror = document_->mirrorMap();
+    std::vector<Moved> out;
+    if (!soft_.enabled) {
+        for (int l : affectedPoints(targets)) {
+            const bool isTarget = std::find(targets.begin(), targets.end(), l) != targets.end();
+            const Role role = !isTarget                         ? Role::Partner
+                              : mirror_ && mirror.onPlane(l) ? Role::TargetOnPlane
+                                                             : Role::Target;
+            out.push_back({l, static_cast<int>(role), 1.0});
+        }
+        return out;
+    }
+    // Soft: the targets' neighbourhood, then the partners that do not move more on their own.
+    std::vector<double> weight(static_cast<size_t>(document_->logicalCount()), 0.0);
+    std::vector<int> role(weight.size(), static_cast<int>(Role::Target));
+    for (const auto& [l, w] : softWeights(graph(), *document_, targets, soft_)) {
+        weight[static_cast<size_t>(l)] = w;
+        role[static_cast<size_t>(l)] = static_cast<int>(mirror_ && mirror.onPlane(l) ? Role::TargetOnPlane : Role::Target);
+    }
+    if (mirror_) {
+        const std::vector<double> own = weight;
+        for (size_t l = 0; l < own.size(); ++l) {
+            const int m = mirror.mirrorOf(static_cast<int>(l));
+            if (own[l] == 0 || m < 0 || m == static_cast<int>(l) || own[static_cast<size_t>(m)] >= own[l] ||
+                weight[static_cast<size_t>(m)] >= own[l])
+                continue;
+            weight[static_cast<size_t>(m)] = own[l];
+            role[static_cast<size_t>(m)] = static_cast<int>(Role::Partner);
+        }
+    }
+    for (size_t l = 0; l < weight.size(); ++l)
+        if (weight[l] > 0) out.push_back({static_cast<int>(l), role[l], weight[l]});
+    return out;
+}
+
+std::vector<std::pair<int, double>> EditHistory::movedPoints(std::span<const int> targets) const {
+    std::vector<std::pair<int, double>> out;
+    for (const Moved& m : moves(targets)) out.emplace_back(m.logical, m.weight);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
 Status EditHistory::checkIdle() const {
     if (drag_.active) return Error{"a drag is in progress: end or cancel it first"};
     return {};
@@ -87,6 +146,11 @@ Status EditHistory::checkPoints(std::span<const int> logicals) const {
 }
 
 Result<ChangedRanges> EditHistory::setPosition(int logical, const glm::dvec3& position) {
+    if (soft_.enabled) {  // a move of the one point by the difference, with its neighbourhood
+        if (Status s = checkPoints(std::span<const int>(&logical, 1)); !s) return s.error();
+        if (!finite(position)) return Error{"position refused: coordinates must be finite"};
+        return moveBy(std::span<const int>(&logical, 1), position - document_->position(logical));
+    }
     return setPositions(std::span<const int>(&logical, 1), std::span<const glm::dvec3>(&position, 1));
 }
 
@@ -123,16 +187,13 @@ Result<ChangedRanges> EditHistory::moveBy(std::span<const int> logicals, const g
     if (Status s = checkIdle(); !s) return s.error();
     if (Status s = checkPoints(logicals); !s) return s.error();
     if (!finite(delta)) return Error{"move refused: the displacement must be finite"};
-    const std::vector<int> affected = affectedPoints(logicals);
+    std::vector<int> affected;
     std::vector<glm::dvec4> values;
-    for (size_t k = 0; k < affected.size(); ++k) {
-        const int l = affected[k];
-        const bool isTarget = std::find(logicals.begin(), logicals.end(), l) != logicals.end();
-        const Role role = !isTarget                                      ? Role::Partner
-                          : mirror_ && document_->mirrorMap().onPlane(l) ? Role::TargetOnPlane
-                                                                         : Role::Target;
-        const glm::dvec4 current = document_->homogeneousPoint(l);
-        values.push_back(homogeneous(cartesian(current) + mirrorDelta(delta, role), current.w));
+    for (const Moved& m : moves(logicals)) {
+        const glm::dvec4 current = document_->homogeneousPoint(m.logical);
+        affected.push_back(m.logical);
+        values.push_back(
+            homogeneous(cartesian(current) + m.weight * mirrorDelta(delta, static_cast<Role>(m.role)), current.w));
     }
     return commit("move " + points(affected.size()), affected, values);
 }
@@ -213,15 +274,12 @@ Status EditHistory::beginDrag(std::span<const int> logicals) {
     if (Status s = checkIdle(); !s) return s;
     if (Status s = checkPoints(logicals); !s) return s;
     Drag drag;
-    drag.points = affectedPoints(logicals);
-    for (int l : drag.points) {
-        const bool isTarget = std::find(logicals.begin(), logicals.end(), l) != logicals.end();
-        const Role role = !isTarget                                      ? Role::Partner
-                          : mirror_ && document_->mirrorMap().onPlane(l) ? Role::TargetOnPlane
-                                                                         : Role::Target;
-        drag.mirrored.push_back(static_cast<int>(role));
-        drag.start.push_back(document_->copyValues(l));
-        drag.startValue.push_back(document_->homogeneousPoint(l));
+    for (const Moved& m : moves(logicals)) {
+        drag.points.push_back(m.logical);
+        drag.mirrored.push_back(m.role);
+        drag.weights.push_back(m.weight);
+        drag.start.push_back(document_->copyValues(m.logical));
+        drag.startValue.push_back(document_->homogeneousPoint(m.logical));
     }
     drag.description = "drag " + points(drag.points.size());
     drag.active = true;
@@ -234,8 +292,9 @@ Result<ChangedRanges> EditHistory::applyDrag() {
     std::vector<glm::dvec4> values;
     for (size_t k = 0; k < drag_.points.size(); ++k) {
         const glm::dvec4& start = drag_.startValue[k];
-        const glm::dvec3 delta = mirrorDelta(drag_.displacement, static_cast<Role>(drag_.mirrored[k]));
-        const double weight = drag_.weight > 0.0 ? drag_.weight : start.w;
+        const glm::dvec3 delta =
+            drag_.weights[k] * mirrorDelta(drag_.displacement, static_cast<Role>(drag_.mirrored[k]));
+        const double weight = drag_.weight > 0.0 && drag_.weights[k] == 1.0 ? drag_.weight : start.w;
         values.push_back(homogeneous(cartesian(start) + delta, weight));
     }
     for (const glm::dvec4& v : values)

@@ -12,11 +12,17 @@
 // its x stays put. A partner that is itself a target is moved once, as a target. Points without a
 // partner move alone. Weights and resets apply to the partner unchanged.
 //
+// Soft selection (core/edit/soft_selection.h): when on, a move of targets (moveBy, a drag, a
+// setPosition of one point) also moves every point within the radius over the face by the falloff
+// of its distance to the nearest target; with mirror on, each moved point's partner gets the
+// mirrored move with the same weight unless it moves more on its own. Still one undo step.
+//
 // Commands refuse, changing nothing, a non-finite position or delta, a weight that is not finite
 // and > 0, an unknown logical point, and any command while a drag is in progress.
 
 #include "core/edit/changed_ranges.h"
 #include "core/edit/face_document.h"
+#include "core/edit/soft_selection.h"
 #include "core/util/result.h"
 
 #include <glm/vec3.hpp>
@@ -39,6 +45,14 @@ public:
 
     void setMirrorEnabled(bool enabled) { mirror_ = enabled; }
     bool mirrorEnabled() const { return mirror_; }
+    // Refuses a radius that is not finite and > 0 (nothing changes).
+    Status setSoftSelection(const SoftSelection& soft);
+    const SoftSelection& softSelection() const { return soft_; }
+    // The surface pairs whose seams are creases the falloff stops at (e.g. the mouth line).
+    void setCreases(std::vector<std::pair<int, int>> creases);
+    // The points a move of `targets` acts on, with their weights (1: fully; soft selection off:
+    // the targets and mirror partners, all 1), ascending by point.
+    std::vector<std::pair<int, double>> movedPoints(std::span<const int> targets) const;
     // The points a command on `targets` acts on: the targets (deduplicated, in order), then with
     // mirror on the partners that are not targets themselves.
     std::vector<int> affectedPoints(std::span<const int> targets) const;
@@ -94,14 +108,24 @@ private:
     };
     struct Drag {
         bool active = false;
-        std::vector<int> points;    // targets then mirror partners
-        std::vector<int> mirrored;  // per point: 0 target, 1 partner off the plane, 2 partner on the plane
+        std::vector<int> points;    // targets then mirror partners (and, soft, their neighbourhood)
+        std::vector<int> mirrored;  // per point: its Role (edit_history.cpp)
+        std::vector<double> weights;  // per point: how much of the displacement it takes
         std::vector<std::vector<glm::dvec4>> start;  // per point, per copy
         std::vector<glm::dvec4> startValue;          // per point: its logical value at the start
         glm::dvec3 displacement{0.0};
         double weight = 0.0;  // 0: unchanged
         std::string description;
     };
+
+    // A point a move acts on: its role under mirror editing and its share of the move.
+    struct Moved {
+        int logical = 0;
+        int role = 0;  // Role (edit_history.cpp)
+        double weight = 1.0;
+    };
+    std::vector<Moved> moves(std::span<const int> targets) const;
+    const SurfaceGraph& graph() const;
 
     Status checkIdle() const;
     Status checkPoints(std::span<const int> logicals) const;
@@ -114,6 +138,9 @@ private:
 
     FaceDocument* document_;
     bool mirror_ = false;
+    SoftSelection soft_;
+    std::vector<std::pair<int, int>> creases_;
+    mutable std::optional<SurfaceGraph> graph_;  // built at the first soft move
     std::vector<Step> undo_, redo_;
     std::size_t maxSteps_ = 1000;
     Drag drag_;

@@ -1,5 +1,7 @@
 #include "core/edit/edit_script.h"
 
+#include "core/edit/soft_selection.h"
+
 #include "core/util/atomic_file.h"
 #include "core/model/feature_ids.h"
 
@@ -13,7 +15,7 @@ namespace {
 
 using Kind = ControlPointRef::Kind;
 
-constexpr std::array<std::pair<std::string_view, ScriptOp>, 20> kOps = {{
+constexpr std::array<std::pair<std::string_view, ScriptOp>, 24> kOps = {{
     {"select", ScriptOp::Select},
     {"select-add", ScriptOp::SelectAdd},
     {"select-pixel", ScriptOp::SelectPixel},
@@ -23,6 +25,10 @@ constexpr std::array<std::pair<std::string_view, ScriptOp>, 20> kOps = {{
     {"set-weight", ScriptOp::SetWeight},
     {"set-position", ScriptOp::SetPosition},
     {"mirror", ScriptOp::Mirror},
+    {"soft", ScriptOp::Soft},
+    {"soft-radius", ScriptOp::SoftRadius},
+    {"soft-falloff", ScriptOp::SoftFalloff},
+    {"soft-crosses-creases", ScriptOp::SoftCrossesCreases},
     {"undo", ScriptOp::Undo},
     {"redo", ScriptOp::Redo},
     {"save", ScriptOp::Save},
@@ -228,13 +234,30 @@ void parseCommand(LineParser& p, ScriptCommand& c) {
                 c.number = *w;
             break;
         case ScriptOp::Mirror:
+        case ScriptOp::Soft:
+        case ScriptOp::SoftCrossesCreases:
             if (!p.expectArguments(1, 1, "on or off")) break;
             if (p.word(1) == "on")
                 c.flag = true;
             else if (p.word(1) == "off")
                 c.flag = false;
             else
-                p.error = "mirror: '" + std::string(p.word(1)) + "' is not on or off";
+                p.error = std::string(scriptOpName(c.op)) + ": '" + std::string(p.word(1)) + "' is not on or off";
+            break;
+        case ScriptOp::SoftRadius:
+            if (!p.expectArguments(1, 1, "CM")) break;
+            if (const auto r = parseNumber(p.word(1)); !r || !(*r > 0.0))
+                p.error = "soft-radius: radius '" + std::string(p.word(1)) + "' refused: it must be finite and > 0 cm";
+            else
+                c.number = *r;
+            break;
+        case ScriptOp::SoftFalloff:
+            if (!p.expectArguments(1, 1, "smooth, sphere, root, linear, sharp or constant")) break;
+            if (!falloffFromName(p.word(1)))
+                p.error = "soft-falloff: '" + std::string(p.word(1)) +
+                          "' is not smooth, sphere, root, linear, sharp or constant";
+            else
+                c.path = std::string(p.word(1));
             break;
         case ScriptOp::Undo:
         case ScriptOp::Redo:

@@ -13,6 +13,10 @@
 //   set-weight W                    W finite and > 0
 //   set-position X Y Z              the active point to a world position
 //   mirror on|off
+//   soft on|off                     soft selection (core/edit/soft_selection.h)
+//   soft-radius CM                  its radius, finite and > 0
+//   soft-falloff smooth|sphere|root|linear|sharp|constant
+//   soft-crosses-creases on|off     whether the falloff crosses the mouth line and eye openings
 //   undo | redo
 //   save [PATH]                     no PATH: both models to their paths; PATH.zsm / PATH.zcm: that
 //                                   model, whose path becomes PATH (save as)
@@ -52,6 +56,10 @@ enum class ScriptOp {
     SetWeight,    // number
     SetPosition,  // vector
     Mirror,       // flag
+    Soft,         // flag
+    SoftRadius,   // number
+    SoftFalloff,  // path (the falloff's name)
+    SoftCrossesCreases,  // flag
     Undo,
     Redo,
     Save,        // path (may be empty)

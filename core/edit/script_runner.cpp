@@ -166,6 +166,22 @@ Status ScriptRunner::run(const ScriptCommand& c, ScriptStep& outcome) {
             history_->setMirrorEnabled(c.flag);
             view_->log(where(c) + (c.flag ? ": on" : ": off"));
             return {};
+        case ScriptOp::Soft:
+        case ScriptOp::SoftRadius:
+        case ScriptOp::SoftFalloff:
+        case ScriptOp::SoftCrossesCreases: {
+            SoftSelection soft = history_->softSelection();
+            if (c.op == ScriptOp::Soft) soft.enabled = c.flag;
+            if (c.op == ScriptOp::SoftRadius) soft.radius = c.number;
+            if (c.op == ScriptOp::SoftFalloff) soft.falloff = *falloffFromName(c.path);
+            if (c.op == ScriptOp::SoftCrossesCreases) soft.crossesCreases = c.flag;
+            if (Status s = history_->setSoftSelection(soft); !s) return Error{where(c) + ": " + s.message()};
+            view_->softSelectionChanged();
+            view_->log(where(c) + ": soft selection " + (soft.enabled ? "on" : "off") + ", radius " +
+                       formatNumber(soft.radius) + " cm, " + falloffName(soft.falloff) +
+                       (soft.crossesCreases ? ", crossing creases" : ""));
+            return {};
+        }
         case ScriptOp::Undo:
             return edited(history_->undo(), "undo");
         case ScriptOp::Redo:

@@ -50,6 +50,8 @@ public:
     // After every change of the models: upload these ranges (the same path as a mouse edit).
     virtual void modelChanged(const ChangedRanges& /*changes*/) {}
     virtual void selectionChanged() {}
+    // The soft selection's settings changed (the view may show its radius).
+    virtual void softSelectionChanged() {}
     // One line per executed command, e.g. "script.txt:3: drag 20 0: moved 3 control points".
     virtual void log(const std::string& /*line*/) {}
 };

@@ -9,6 +9,7 @@ add_executable(edit_tests
   test_point_drag.cpp
   test_edit_script.cpp
   test_script_runner.cpp
+  test_soft_selection.cpp
 )
 target_link_libraries(edit_tests PRIVATE mimicface_edit Catch2::Catch2WithMain)
 # The committed generic face (assets/generic_face.zsm + .zcm).
