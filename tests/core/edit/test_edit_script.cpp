@@ -133,3 +133,28 @@ TEST_CASE("comments, blanks and CRLF line ends are ignored, a missing file is na
     REQUIRE_FALSE(missing.ok());
     CHECK(missing.error().message.find("/nonexistent/script.txt") != std::string::npos);
 }
+
+TEST_CASE("the soft selection commands parse, and refuse a radius <= 0 and unknown falloffs", "[edit][script][soft]") {
+    Result<EditScript> good =
+        parseEditScript("soft on\nsoft-radius 1.5\nsoft-falloff sharp\nsoft-crosses-creases off\n", "soft.txt");
+    REQUIRE(good.ok());
+    REQUIRE(good->commands.size() == 4);
+    CHECK(good->commands[0].op == ScriptOp::Soft);
+    CHECK(good->commands[0].flag);
+    CHECK(good->commands[1].number == 1.5);
+    CHECK(good->commands[2].path == "sharp");
+    CHECK_FALSE(good->commands[3].flag);
+    Result<EditScript> bad = parseEditScript(
+        "soft-radius 0\nsoft-radius -2\nsoft-radius nan\nsoft-falloff gaussian\nsoft maybe\nsoft-crosses-creases\n",
+        "soft.txt");
+    REQUIRE_FALSE(bad.ok());
+    const std::string& m = bad.error().message;
+    INFO(m);
+    CHECK(m.find("soft.txt:1: soft-radius: radius '0' refused: it must be finite and > 0 cm") != std::string::npos);
+    CHECK(m.find("soft.txt:2: soft-radius: radius '-2' refused") != std::string::npos);
+    CHECK(m.find("soft.txt:3: soft-radius: radius 'nan' refused") != std::string::npos);
+    CHECK(m.find("soft.txt:4: soft-falloff: 'gaussian' is not smooth, sphere, root, linear, sharp or constant") !=
+          std::string::npos);
+    CHECK(m.find("soft.txt:5: soft: 'maybe' is not on or off") != std::string::npos);
+    CHECK(m.find("soft.txt:6: soft-crosses-creases takes on or off, got 0 arguments") != std::string::npos);
+}

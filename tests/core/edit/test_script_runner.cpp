@@ -210,6 +210,30 @@ TEST_CASE("with mirror on, a scripted drag moves both sides", "[edit][runner]") 
     CHECK(history.undoDescription() == "drag 2 points");
 }
 
+TEST_CASE("a scripted soft drag moves the neighbourhood, one undo step", "[edit][runner][soft]") {
+    FaceDocument doc = test::openGeneric();
+    EditHistory history(doc);
+    Selection selection;
+    FakeView view(doc);
+    const int l = doc.logicalPoint({Kind::Surface, sfLeftCheek, 12, 8});
+    const std::vector<glm::dvec3> before = doc.logicalPositions();
+    ScriptRunner runner(
+        parse("soft on\nsoft-radius 2\nsoft-falloff linear\nselect surface sfLeftCheek 12 8\ndrag 30 12\n"), history,
+        selection, view);
+    Result<ScriptState> done = runner.runAll();
+    REQUIRE(done.ok());
+    int moved = 0;
+    for (int p = 0; p < doc.logicalCount(); ++p)
+        if (doc.position(p) != before[static_cast<size_t>(p)]) ++moved;
+    CHECK(moved > 20);
+    CHECK(glm::length(doc.position(l) - before[static_cast<size_t>(l)]) > 0.1);
+    CHECK(history.undoDepth() == 1);
+    CHECK(history.softSelection().radius == 2.0);
+    CHECK(history.softSelection().falloff == Falloff::Linear);
+    ScriptRunner zero(parse("soft-radius 1\n", "r.txt"), history, selection, view);
+    REQUIRE(zero.runAll().ok());
+}
+
 TEST_CASE("select-pixel and select-box pick through the view's camera", "[edit][runner]") {
     FaceDocument doc = test::openGeneric();
     EditHistory history(doc);
