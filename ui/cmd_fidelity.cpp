@@ -116,7 +116,7 @@ void writeText(const SurfaceModel& model, const ScanFidelity& scan, const Bounda
 
 int runFidelity(CommandArgs args) {
     std::string modelPath, scanPath = defaultScan(), maxDistance = "2", touching = "0.01", samples = "64",
-                           threads = "0", distancesPath, cavityDepth = "2";
+                           threads = "0", distancesPath, cavityDepth = "2", facesPath;
     bool json = false;
     ArgParser parser(
         "fidelity",
@@ -135,6 +135,10 @@ int runFidelity(CommandArgs args) {
             std::string(MIMICFACE_GENERIC_FACE_ZSM) + ".");
     parser.positional("MODEL", "a .zsm surface model (default: the generic face)", &modelPath, false);
     parser.option("scan", "OBJ", "the scan mesh (default " + defaultScan() + ")", &scanPath);
+    parser.option("faces-from", "OBJ",
+                  "take the scan's triangles from this mesh of the same vertices (for shapes stored as\n"
+                  "vertices only, such as the ICT identity and expression OBJs: give the neutral scan)",
+                  &facesPath);
     parser.option("max-distance", "CM", "farthest a vertex may be from its surface and count (default 2)",
                   &maxDistance);
     parser.option("touching", "CM", "boundary samples this close count as shared (default 0.01)", &touching);
@@ -166,6 +170,17 @@ int runFidelity(CommandArgs args) {
     if (!model) throw Failure(model.error().message);
     auto scan = readObj(scanPath);
     if (!scan) throw Failure(scan.error().message);
+    if (!facesPath.empty()) {
+        const ObjMesh faces = take(readObj(facesPath));
+        if (faces.vertices.size() != scan->vertices.size())
+            throw Failure(facesPath + " has " + std::to_string(faces.vertices.size()) + " vertices, " + scanPath +
+                          " " + std::to_string(scan->vertices.size()) + ": --faces-from needs the same vertices");
+        scan->faces = faces.faces;
+        scan->triangles = faces.triangles;
+    } else if (scan->triangles.empty()) {
+        throw Failure(scanPath + " has no faces, so its vertices have no normals: give --faces-from OBJ, a mesh of "
+                      "the same vertices with faces (e.g. the neutral scan)");
+    }
     const std::vector<glm::dvec3> normals = vertexNormals(*scan);
     const std::vector<char> cavities = cavityVertices(*scan, normals, depth);
     const ScanFidelity scanFidelity = measureScanFidelity(*model, scan->vertices, normals, scanOptions, cavities);

@@ -243,3 +243,8 @@ mimicface_cli_test(NAME random-face.json EXIT 0 MATCH "\"seed\":3,\"sigma\":0.5,
 mimicface_cli_test(NAME random-face.no-seed EXIT 2 MATCH "--seed N is required" COMMAND random-face --out x.zsm)
 mimicface_cli_test(NAME random-face.bad-sigma EXIT 2 MATCH "--sigma: -1 is outside \\[0, 3\\]"
                    COMMAND random-face --seed 1 --sigma -1 --out x.zsm)
+mimicface_cli_test(NAME fidelity.faces-from-needed EXIT 1 MATCH "has no faces, so its vertices have no normals: give --faces-from OBJ"
+                   COMMAND fidelity ${face}/generic_face.zsm --scan ${CMAKE_CURRENT_SOURCE_DIR}/data/vertices_only.obj)
+mimicface_cli_test(NAME fidelity.faces-from-mismatch EXIT 1 MATCH "--faces-from needs the same vertices"
+                   COMMAND fidelity ${face}/generic_face.zsm --scan ${CMAKE_CURRENT_SOURCE_DIR}/data/vertices_only.obj
+                           --faces-from ${face}/third_party/ict-face/neutral_face.obj)
