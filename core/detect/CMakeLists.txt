@@ -11,10 +11,8 @@ add_library(mimicface_detect STATIC
   face_check.cpp
   window_cascade.cpp
   eye_scan.cpp
-  block_components.cpp
   run_components.cpp
   area_resize.cpp
-  linear_warp.cpp
   face_box.cpp
   ranking.cpp
   detector.cpp

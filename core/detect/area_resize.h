@@ -1,11 +1,10 @@
 #pragma once
-// Downsampling by area averaging, byte for byte what cv::resize(src, dst, {}, scale, scale,
-// cv::INTER_AREA) gives for a non-integer 1 / scale (OpenCV 4.6's resizeArea_, float weights),
-// computed faster: OpenCV repeats a source row's horizontal pass for each of the (one or two)
-// output rows it straddles, and its sums are in 4-wide vectors here (the same additions in the same
-// order; tenth round). The scan resamples the photo at every pyramid level; cv::resize was a fifth of
-// the detector's time at pyramid step 1.19, resizeArea about half that (README, seventh round), and
-// after the vectors 7-8 %.
+// Downsampling by area averaging, what cv::resize(src, dst, {}, scale, scale, cv::INTER_AREA) computes
+// for a non-integer 1 / scale (in OpenCV 4.6 to the byte: its weights and float sums in the same
+// order), faster: OpenCV repeats a source row's horizontal pass for each of the (one or two) output
+// rows it straddles, and the sums here run in 4-wide vectors. The scan resamples the photo at every
+// pyramid level; with cv::resize instead the detector takes about a fifth more time (README,
+// "OpenCV replicas").
 
 #include <opencv2/core.hpp>
 
@@ -13,7 +12,7 @@
 
 namespace mf::detect {
 
-// Weights reused between calls (DESIGN.md convention 3).
+// Weights and rows reused between calls, so that a resize allocates nothing once warm.
 struct AreaResizeBuffers {
     struct Weight {
         int target, source;
@@ -30,14 +29,14 @@ struct AreaResizeBuffers {
     std::vector<cv::Mat> sourcePlanes, targetPlanes;  // of a colour image
 };
 
-// src CV_8UC1 or CV_8UC3 (the photo's reduction to the working size, eighth round), dst of its type and
+// src CV_8UC1 or CV_8UC3 (the photo's reduction to the working size), dst of its type and
 // already of the size cv::resize computes (cvRound(src size x scale)); 0 < scale < 1. Integer factors
 // (1 / scale whole) take OpenCV's other, exact-mean path: use cv::resize.
 void resizeArea(const cv::Mat& src, cv::Mat& dst, double scale, AreaResizeBuffers& buffers);
 
-// cv::resize(src, dst, dst.size(), 0, 0, cv::INTER_AREA) byte for byte (the document's eye search
-// resamples each candidate to its canonical width): by the same passes where OpenCV takes the area
-// table (both axes reduced, not both by whole factors), by cv::resize itself otherwise.
+// cv::resize(src, dst, dst.size(), 0, 0, cv::INTER_AREA) (the document's eye search resamples each
+// candidate to its canonical width): by the same passes where OpenCV takes the area table (both axes
+// reduced, not both by whole factors), by cv::resize itself otherwise.
 void resizeAreaTo(const cv::Mat& src, cv::Mat& dst, AreaResizeBuffers& buffers);
 
 }  // namespace mf::detect

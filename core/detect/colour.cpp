@@ -11,8 +11,8 @@ bool isColourImage(const cv::Mat& image) {
     if (image.empty() || image.type() != CV_8UC3) return false;
     // Mean channel difference below 1 grey level: a grey photo stored as RGB (JPEG noise aside).
     constexpr double kMinMeanDifference = 1.0;
-    // The sum only grows, so the answer is known once it reaches the colour mean's total (a colour photo
-    // gets there within its first rows; ninth round: the full sum was 1.5 % of the detector's time).
+    // The sum only grows, so the answer is known once it reaches the colour mean's total: a colour photo
+    // gets there within its first rows, instead of summing every pixel.
     const double enough = kMinMeanDifference * 2.0 * static_cast<double>(image.total());
     long long difference = 0;
     for (int y = 0; y < image.rows && static_cast<double>(difference) < enough; ++y) {

@@ -32,7 +32,7 @@ namespace {
 // do not have the colour of the photo's vouched faces are dropped (skin_model.h).
 std::vector<Face> finalFaces(std::vector<Face> faces, const cv::Mat& bgr, const DetectorConfig& config) {
     faces = rankFaces(std::move(faces), config);
-    if (config.scan.enabled && config.eyeCheck.enabled && config.adaptiveSkin.enabled)
+    if (config.scan.enabled && config.eyeCheck.enabled)
         faces = keepSkinConsistent(std::move(faces), bgr, config.adaptiveSkin);
     return faces;
 }
@@ -50,7 +50,7 @@ Result<std::vector<Face>> detectFaces(const cv::Mat& bgr, const DetectorConfig& 
     if (scale < 1.0) {
         thread_local AreaResizeBuffers buffers;
         const double cell = 1.0 / scale;
-        if (std::abs(cell - std::round(cell)) > 1e-9) {  // resizeArea: cv::resize's INTER_AREA bytes, faster
+        if (std::abs(cell - std::round(cell)) > 1e-9) {  // resizeArea: cv::resize's INTER_AREA, faster
             work.create(cvRound(bgr.rows * scale), cvRound(bgr.cols * scale), CV_8UC3);
             resizeArea(bgr, work, scale, buffers);
         } else {
@@ -97,7 +97,6 @@ Result<std::vector<Face>> detectFaces(const cv::Mat& bgr, const DetectorConfig& 
             faces.push_back(f);
         }
         if (debug) debug->eyes |= scanDebug.blocks;
-        if (!config.scan.alsoDocumentSearch) return finalFaces(std::move(faces), bgr, config);
     }
     const cv::Rect imageRect(0, 0, bgr.cols, bgr.rows);
     for (const Candidate& c : candidates) {

@@ -1,7 +1,6 @@
 #include "core/detect/eye_scan.h"
 
 #include "core/detect/area_resize.h"
-#include "core/detect/block_components.h"
 #include "core/detect/eyes.h"
 #include "core/detect/face_check.h"
 
@@ -10,15 +9,12 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
-#include <numbers>
 #include <optional>
 
 namespace mf::detect {
 namespace {
 
-struct Block {
-    cv::Point2f centre;
-    double area;
+struct Block : EyeBlock {
     bool strict = false;  // found only by the strict binarisation (ScanConfig::strictRelativeValley)
 };
 
@@ -28,8 +24,8 @@ int scaledRadius(int r, double width, const EyeConfig& eyes) {
 }
 
 // Images of one pyramid level, each a view of a buffer that only grows (to the first, largest level
-// of the largest photo seen): the scan allocates no image per level or threshold. Fresh
-// multi-megabyte buffers cost a page fault per 4 KiB, about 40 % of the CPU time per photo here.
+// of the largest photo seen): the scan allocates no image per level or threshold, since fresh
+// multi-megabyte buffers cost a page fault per 4 KiB (README, "Speed").
 struct LevelImages {
     cv::Mat grey, skin, closed, valley, nearSkin, candidates, threshold, binary, blocks, scratch;
 
@@ -65,30 +61,19 @@ int blockCloseRadius(const DetectorConfig& config) {
 void addBlocks(LevelImages& images, cv::Rect work, const DetectorConfig& config, std::vector<Block>& blocks,
                cv::Mat* debug, bool strict) {
     const ScanConfig& scan = config.scan;
-    const double width = scan.canonicalFaceWidth;
     cv::Mat closed = images.blocks(work), scratch = images.scratch(work);
     closeWithDisk(images.binary(work), blockCloseRadius(config), closed, scratch);
     if (debug) (*debug)(work) |= closed;
-    // Rule 2's area bounds are checked on a block's box (a block is no more pixels than its box) and on
-    // its pixels as they are found (blockComponents); holes stay out of a block, a block lying in another's
-    // hole (rare) also counts for the outer one.
-    const double faceArea = width * width;
-    thread_local std::vector<BlockComponent> components;
-    blockComponents(closed, scan.minBlockArea * faceArea, scan.maxBlockArea * faceArea, components);
+    const double faceArea = scan.canonicalFaceWidth * scan.canonicalFaceWidth;
     const size_t known = blocks.size();
-    for (const BlockComponent& component : components) {
-        const cv::Moments& m = component.moments;
-        const cv::Rect b = component.box + work.tl();
-        const double size = m.m00;
-        if (size < scan.minBlockArea * faceArea || size > scan.maxBlockArea * faceArea) continue;  // rule 2
-        if (eccentricity(m) > config.eyes.maxEccentricity) continue;                               // rule 3
-        const cv::Point2f centre(static_cast<float>(b.x + m.m10 / m.m00), static_cast<float>(b.y + m.m01 / m.m00));
+    for (const EyeBlock& block : findBlocks(closed, scan.minBlockArea * faceArea, scan.maxBlockArea * faceArea,
+                                            config.eyes.maxEccentricity, work.tl())) {
         const auto end = blocks.begin() + static_cast<std::ptrdiff_t>(known);
         const bool seen = std::any_of(blocks.begin(), end, [&](const Block& o) {
-            return cv::norm(o.centre - centre) < 1.0 && std::min(o.area, size) > 0.8 * std::max(o.area, size);
+            return cv::norm(o.centre - block.centre) < 1.0 &&
+                   std::min(o.area, block.area) > 0.8 * std::max(o.area, block.area);
         });
-        const Block block{centre, size, strict};
-        if (!seen) blocks.push_back(block);
+        if (!seen) blocks.push_back({block, strict});
     }
 }
 
@@ -284,11 +269,11 @@ bool passesFaceVeto(const Face& face, const cv::Mat& grey, const DetectorConfig&
            faceWindows(face, grey, veto, *cascades.faces, 1) >= 1;
 }
 
-// The eye-and-cheek area inside the image and rule 5 where the scan uses it, then the checks and the face
-// cascade's veto, or else the face-cascade route. `face` is in grey's pixels.
+// The eye-and-cheek area inside the image, then the checks and the face cascade's veto, or else the
+// face-cascade route. `face` is in grey's pixels.
 bool acceptPair(const FaceEvidence& e, Face& face, const cv::Mat& grey, const DetectorConfig& config,
                 const Cascades& cascades, bool strict, bool strictLeft) {
-    if (!e.inside || e.correlation <= config.scan.minCorrelation) return false;
+    if (!e.inside) return false;
     std::optional<EyeWindows> windows;  // one count for the checks and the route
     if (cascades.eyes) windows.emplace(face, grey, config.eyeCheck, *cascades.eyes);
     EyeWindows* eyeWindows = windows ? &*windows : nullptr;
@@ -306,7 +291,6 @@ std::vector<Face> scanFaces(const cv::Mat& grey, const cv::Mat& skin, const Dete
     std::vector<Face> faces;
     if (debug) debug->blocks = cv::Mat::zeros(grey.size(), CV_8U);
     const double width = scan.canonicalFaceWidth;
-    const double maxTilt = std::tan(eyes.maxTiltDegrees * std::numbers::pi / 180.0);
     const double step = std::max(1.05, scan.scaleStep);
     const double largest = std::min(grey.cols, grey.rows);
     // Kept between calls (per thread): the next photo of a similar size reuses the touched pages.
@@ -330,16 +314,12 @@ std::vector<Face> scanFaces(const cv::Mat& grey, const cv::Mat& skin, const Dete
             cv::resize(levelDebug, levelDebug, grey.size(), 0, 0, cv::INTER_NEAREST);
             debug->blocks |= levelDebug;
         }
-        const double minDistance = eyes.minDistance * width, maxDistance = eyes.maxDistance * width;
-        for (size_t i = 0; i < blocks.size(); ++i)
-            for (size_t j = i + 1; j < blocks.size() && blocks[j].centre.x - blocks[i].centre.x <= maxDistance; ++j) {
+        const PairRules rules(eyes, width);
+        for (size_t i = 0; i < blocks.size(); ++i)  // blocks sorted by x: a pair spans at most maxDistance in x
+            for (size_t j = i + 1; j < blocks.size() && blocks[j].centre.x - blocks[i].centre.x <= rules.maxDistance; ++j) {
                 const Block& a = blocks[i];
                 const Block& b = blocks[j];
-                if (std::min(a.area, b.area) < eyes.minAreaSimilarity * std::max(a.area, b.area)) continue;  // rule 3
-                const cv::Point2f d = b.centre - a.centre;
-                const double distance = std::hypot(d.x, d.y);
-                if (distance < minDistance || distance > maxDistance) continue;  // rule 4
-                if (std::abs(d.y) > maxTilt * d.x) continue;
+                if (!rules.accept(a, b)) continue;
                 const FaceEvidence evidence = measureFace(g, s, a.centre, b.centre, scan, eyes, config.box, skinFloor);
                 const float back = static_cast<float>(1.0 / scale);
                 Face face = faceFromEyes(a.centre * back, b.centre * back, config.box, faceScore(evidence));

@@ -35,14 +35,8 @@ cv::Mat closeWithDisk(const cv::Mat& image, int radius) {
     return closed;
 }
 
-cv::Mat valleyImage(const cv::Mat& grey, int radius, cv::Mat& closed) {
-    closed = closeWithDisk(grey, radius);
-    return closed - grey;  // saturating: closing never darkens
-}
-
 cv::Mat valleyImage(const cv::Mat& grey, int radius) {
-    cv::Mat closed;
-    return valleyImage(grey, radius, closed);
+    return closeWithDisk(grey, radius) - grey;  // saturating: closing never darkens
 }
 
 double eccentricity(const cv::Moments& m) {
@@ -72,38 +66,64 @@ double patchCorrelation(const cv::Mat& grey, cv::Point2f a, cv::Point2f b, int r
     return aa > 0.0 && bb > 0.0 ? ab / std::sqrt(aa * bb) : 0.0;
 }
 
-namespace {
-
-struct Block {
-    cv::Point2f centre;
-    double area;
-};
-
-// A candidate's grey crop resampled to `size` (by `scale`): INTER_AREA when reduced (resizeAreaTo: its
-// bytes, faster), INTER_LINEAR when enlarged.
-cv::Mat resampled(const cv::Mat& grey, cv::Size size, double scale) {
-    cv::Mat face(size, CV_8U);
-    thread_local AreaResizeBuffers buffers;
-    if (scale < 1.0)
-        resizeAreaTo(grey, face, buffers);
-    else
-        cv::resize(grey, face, size, 0, 0, cv::INTER_LINEAR);
-    return face;
+std::vector<EyeBlock> findBlocks(const cv::Mat& binary, double minArea, double maxArea, double maxEccentricity,
+                                 cv::Point offset) {
+    thread_local RunComponents found;
+    found.find(binary, 8);
+    std::vector<EyeBlock> blocks;
+    for (const RunComponent& component : found.components()) {
+        const double area = static_cast<double>(component.area);
+        if (area < minArea || area > maxArea) continue;  // rule 2
+        const cv::Moments m = component.moments();
+        if (eccentricity(m) > maxEccentricity) continue;  // rule 3
+        const cv::Point at = component.box.tl() + offset;
+        blocks.push_back({{static_cast<float>(at.x + m.m10 / m.m00), static_cast<float>(at.y + m.m01 / m.m00)}, area});
+    }
+    return blocks;
 }
 
-// Rule 1: the row where the horizontal projection of the valley image peaks (Figure 4.3).
-// The top rows (hairline, forehead rim) are skipped.
-int projectionPeakRow(const cv::Mat& valley, int firstRow, int endRow) {
-    cv::Mat rows;
-    cv::reduce(valley(cv::Range(firstRow, endRow), cv::Range::all()), rows, 1, cv::REDUCE_SUM, CV_32F);
-    cv::GaussianBlur(rows, rows, {1, 5}, 0);
-    cv::Point peak;
-    cv::minMaxLoc(rows, nullptr, nullptr, nullptr, &peak);
-    return firstRow + peak.y;
+PairRules::PairRules(const EyeConfig& config, double faceWidth)
+    : minAreaSimilarity(config.minAreaSimilarity),
+      minDistance(config.minDistance * faceWidth),
+      maxDistance(config.maxDistance * faceWidth),
+      maxTilt(std::tan(config.maxTiltDegrees * std::numbers::pi / 180.0)) {}
+
+bool PairRules::accept(const EyeBlock& left, const EyeBlock& right) const {
+    if (std::min(left.area, right.area) < minAreaSimilarity * std::max(left.area, right.area)) return false;  // rule 3
+    const cv::Point2f d = right.centre - left.centre;
+    const double distance = std::hypot(d.x, d.y);
+    if (distance < minDistance || distance > maxDistance) return false;  // rule 4
+    return std::abs(d.y) <= maxTilt * d.x;
+}
+
+namespace {
+
+// A candidate resampled for the eye search: its grey crop (INTER_AREA when reduced, INTER_LINEAR when
+// enlarged by `scale`), its skin region, and eq. 4.7's valley image, cleared outside the region's
+// interior (the hair and background edges at its rim are valleys too).
+struct ResampledCandidate {
+    cv::Mat face, region, inner, valley;
+};
+
+ResampledCandidate resampleCandidate(const cv::Mat& grey, const cv::Mat& mask, cv::Size size, double scale,
+                                     const EyeConfig& config) {
+    ResampledCandidate c;
+    c.face.create(size, CV_8U);
+    if (scale < 1.0) {
+        thread_local AreaResizeBuffers buffers;
+        resizeAreaTo(grey, c.face, buffers);
+    } else {
+        cv::resize(grey, c.face, size, 0, 0, cv::INTER_LINEAR);
+    }
+    cv::resize(mask, c.region, size, 0, 0, cv::INTER_NEAREST);
+    c.valley = valleyImage(c.face, config.valleyCloseRadius);
+    cv::erode(c.region, c.inner, disk(2), {-1, -1}, 1, cv::BORDER_CONSTANT, 0);
+    c.valley.setTo(0, c.inner == 0);
+    return c;
 }
 
 // Binarisation threshold (section 4.4.1 step 1): the valley value exceeded by the darkest
-// `fraction` of the skin region's upper part, and at least minValley.
+// `fraction` of the skin region's pixels (`inside`), and at least minValley.
 double valleyThreshold(const cv::Mat& valley, const cv::Mat& inside, double fraction, int minValley) {
     size_t histogram[256] = {}, count = 0;
     for (int y = 0; y < valley.rows; ++y) {
@@ -119,25 +139,41 @@ double valleyThreshold(const cv::Mat& valley, const cv::Mat& inside, double frac
     return std::max<double>(minValley, value);
 }
 
-// Rules 1-3 on the labelled valley blocks.
-std::vector<Block> eyeBlocks(const cv::Mat& binary, double candidateArea, int peakRow, const EyeConfig& config) {
-    thread_local RunComponents found;
-    found.find(binary, 8);
-    std::vector<Block> blocks;
-    for (const int i : found.labelOrder()) {  // cv::connectedComponents' order
-        const RunComponent& component = found.components()[static_cast<size_t>(i)];
-        const double area = static_cast<double>(component.area);
-        const double ratio = area / candidateArea;
-        if (ratio < config.minAreaRatio || ratio > config.maxAreaRatio) continue;  // rule 2
-        const cv::Rect box = component.box;
-        const cv::Moments m = component.moments();
-        const cv::Point2f centre(box.x + static_cast<float>(m.m10 / m.m00), box.y + static_cast<float>(m.m01 / m.m00));
-        if (centre.y > config.upperFraction * binary.rows) continue;                        // rule 2
-        if (std::abs(centre.y - peakRow) > config.peakTolerance * binary.rows) continue;     // rule 1
-        if (eccentricity(m) > config.maxEccentricity) continue;                              // rule 3
-        blocks.push_back({centre, area});
-    }
-    return blocks;
+// The valley image binarised above `threshold` and closed with the document's disk (Figure 4.4 (e)).
+cv::Mat valleyBlocks(const cv::Mat& valley, double threshold, const EyeConfig& config) {
+    return closeWithDisk(valley > threshold, config.blockCloseRadius);
+}
+
+// Rule 1: the row where the horizontal projection of the valley image peaks (Figure 4.3), between
+// firstRow (the rows above, hairline and forehead rim, are skipped) and endRow.
+int projectionPeakRow(const cv::Mat& valley, int firstRow, int endRow) {
+    cv::Mat rows;
+    cv::reduce(valley(cv::Range(firstRow, endRow), cv::Range::all()), rows, 1, cv::REDUCE_SUM, CV_32F);
+    cv::GaussianBlur(rows, rows, {1, 5}, 0);
+    cv::Point peak;
+    cv::minMaxLoc(rows, nullptr, nullptr, nullptr, &peak);
+    return firstRow + peak.y;
+}
+
+// Calls visit(left, right) for every pair of blocks that passes rules 3-4 (PairRules).
+template <class Visit>
+void forEachEyePair(const std::vector<EyeBlock>& blocks, const PairRules& rules, Visit visit) {
+    for (size_t i = 0; i < blocks.size(); ++i)
+        for (size_t j = i + 1; j < blocks.size(); ++j) {
+            const EyeBlock& a = blocks[i].centre.x <= blocks[j].centre.x ? blocks[i] : blocks[j];
+            const EyeBlock& b = &a == &blocks[i] ? blocks[j] : blocks[i];
+            if (rules.accept(a, b)) visit(a, b);
+        }
+}
+
+// Rule 5's correlation of a pair (eq. 4.9, the second eye mirrored) with the patch radius scaled to the
+// face width.
+double pairCorrelation(const cv::Mat& face, const EyeBlock& a, const EyeBlock& b, double faceWidth,
+                       const EyeConfig& config, EyeDebug* debug) {
+    const int radius = std::max(2, static_cast<int>(std::lround(config.patchRadiusFraction * faceWidth)));
+    const double r = patchCorrelation(face, a.centre, b.centre, radius, true);
+    if (debug) debug->pairsTested++, debug->bestCorrelation = std::max(debug->bestCorrelation, r);
+    return r;
 }
 
 }  // namespace
@@ -147,46 +183,30 @@ std::optional<EyePair> findEyePair(const cv::Mat& grey, const cv::Mat& mask, con
     // Resample to the canonical width so the document's pixel radii fit every face size.
     const double scale = static_cast<double>(config.canonicalWidth) / grey.cols;
     const cv::Size size(config.canonicalWidth, std::max(4, static_cast<int>(std::lround(grey.rows * scale))));
-    cv::Mat face = resampled(grey, size, scale), region;
-    cv::resize(mask, region, size, 0, 0, cv::INTER_NEAREST);
-    if (config.equalise) cv::equalizeHist(face, face);
-
-    cv::Mat valley = valleyImage(face, config.valleyCloseRadius);
-    // Only inside the skin region, away from its rim (hair and background edges are valleys too).
-    cv::Mat inner;
-    cv::erode(region, inner, disk(2), {-1, -1}, 1, cv::BORDER_CONSTANT, 0);
-    valley.setTo(0, inner == 0);
+    const ResampledCandidate c = resampleCandidate(grey, mask, size, scale, config);
 
     const int upperRows = std::max(2, static_cast<int>(config.upperFraction * size.height));
-    const int peakRow = projectionPeakRow(valley, static_cast<int>(config.skipTopFraction * size.height), upperRows);
+    const int peakRow = projectionPeakRow(c.valley, static_cast<int>(config.skipTopFraction * size.height), upperRows);
     const cv::Rect upper(0, 0, size.width, upperRows);
-    const double threshold = valleyThreshold(valley(upper), inner(upper), config.valleyFraction, config.minValley);
-    cv::Mat binary = valley > threshold;
-    binary = closeWithDisk(binary, config.blockCloseRadius);
-    if (debug) debug->blocks = binary.clone();
+    const cv::Mat binary =
+        valleyBlocks(c.valley, valleyThreshold(c.valley(upper), c.inner(upper), config.valleyFraction, config.minValley),
+                     config);
+    if (debug) debug->blocks = binary;
 
-    const double candidateArea = std::max(1, cv::countNonZero(region));
-    const std::vector<Block> blocks = eyeBlocks(binary, candidateArea, peakRow, config);
+    const double candidateArea = std::max(1, cv::countNonZero(c.region));
+    std::vector<EyeBlock> blocks = findBlocks(binary, config.minAreaRatio * candidateArea,
+                                              config.maxAreaRatio * candidateArea, config.maxEccentricity);
+    std::erase_if(blocks, [&](const EyeBlock& b) {
+        return b.centre.y > config.upperFraction * binary.rows ||                 // rule 2: the upper part
+               std::abs(b.centre.y - peakRow) > config.peakTolerance * binary.rows;  // rule 1
+    });
     if (debug) debug->blocksKept = static_cast<int>(blocks.size());
-    const double width = size.width;
-    const int patchRadius = std::max(2, static_cast<int>(std::lround(config.patchRadiusFraction * width)));
-    const double maxTilt = std::tan(config.maxTiltDegrees * std::numbers::pi / 180.0);
 
-    std::optional<EyePair> best;
-    for (size_t i = 0; i < blocks.size(); ++i)
-        for (size_t j = i + 1; j < blocks.size(); ++j) {
-            const Block& a = blocks[i].centre.x <= blocks[j].centre.x ? blocks[i] : blocks[j];
-            const Block& b = &a == &blocks[i] ? blocks[j] : blocks[i];
-            if (std::min(a.area, b.area) < config.minAreaSimilarity * std::max(a.area, b.area)) continue;  // rule 3
-            const cv::Point2f d = b.centre - a.centre;
-            const double distance = std::hypot(d.x, d.y);
-            if (distance < config.minDistance * width || distance > config.maxDistance * width) continue;  // rule 4
-            if (std::abs(d.y) > maxTilt * d.x) continue;
-            const double r = patchCorrelation(face, a.centre, b.centre, patchRadius, config.mirrorSecondEye);
-            if (debug) debug->pairsTested++, debug->bestCorrelation = std::max(debug->bestCorrelation, r);
-            if (r <= config.minCorrelation || (best && r <= best->similarity)) continue;  // rule 5
-            best = EyePair{a.centre, b.centre, r};
-        }
+    std::optional<EyePair> best;  // rule 5: the most similar pair above minCorrelation
+    forEachEyePair(blocks, PairRules(config, size.width), [&](const EyeBlock& a, const EyeBlock& b) {
+        const double r = pairCorrelation(c.face, a, b, size.width, config, debug);
+        if (r > config.minCorrelation && (!best || r > best->similarity)) best = EyePair{a.centre, b.centre, r};
+    });
     if (best) {
         const float back = static_cast<float>(1.0 / scale);
         best->left *= back;
@@ -200,8 +220,6 @@ std::vector<EyePair> findEyePairs(const cv::Mat& grey, const cv::Mat& mask, cons
     std::vector<EyePair> found;
     if (grey.empty() || grey.cols < 4 || grey.rows < 4 || mask.empty()) return found;
     const double canonical = config.canonicalWidth;
-    const int patchRadius = std::max(2, static_cast<int>(std::lround(config.patchRadiusFraction * canonical)));
-    const double maxTilt = std::tan(config.maxTiltDegrees * std::numbers::pi / 180.0);
     const double minFace = std::max(4.0, static_cast<double>(config.minFaceWidth));
     const double step = std::max(1.05, config.scaleStep);
     for (double faceWidth = grey.cols; faceWidth >= minFace; faceWidth /= step) {
@@ -210,66 +228,39 @@ std::vector<EyePair> findEyePairs(const cv::Mat& grey, const cv::Mat& mask, cons
         const cv::Size size(std::max(4, static_cast<int>(std::lround(grey.cols * scale))),
                             std::max(4, static_cast<int>(std::lround(grey.rows * scale))));
         if (size.area() > config.maxCanonicalPixels) break;
-        cv::Mat face = resampled(grey, size, scale), region;
-        cv::resize(mask, region, size, 0, 0, cv::INTER_NEAREST);
-        if (config.equalise) cv::equalizeHist(face, face);
-
-        cv::Mat valley = valleyImage(face, config.valleyCloseRadius);  // eq. 4.7
-        cv::Mat inner;
-        cv::erode(region, inner, disk(2), {-1, -1}, 1, cv::BORDER_CONSTANT, 0);
-        valley.setTo(0, inner == 0);
-        const double threshold = valleyThreshold(valley, inner, config.valleyFraction, config.minValley);
-        cv::Mat binary = valley > threshold;
-        binary = closeWithDisk(binary, config.blockCloseRadius);
-        if (debug && faceWidth == grey.cols) debug->blocks = binary.clone();
+        const ResampledCandidate c = resampleCandidate(grey, mask, size, scale, config);
+        const cv::Mat binary =
+            valleyBlocks(c.valley, valleyThreshold(c.valley, c.inner, config.valleyFraction, config.minValley), config);
+        if (debug && faceWidth == grey.cols) debug->blocks = binary;
 
         // Rules 2 (area) and 3 (eccentricity) per block; the face's area is about canonical^2.
-        cv::Mat labels, stats, centroids;
-        const int count = cv::connectedComponentsWithStats(binary, labels, stats, centroids, 8, CV_32S);
-        std::vector<Block> blocks;
         const double faceArea = canonical * canonical;
-        for (int i = 1; i < count; ++i) {
-            const double area = stats.at<int>(i, cv::CC_STAT_AREA);
-            if (area < config.minAreaRatio * faceArea || area > config.maxAreaRatio * faceArea) continue;
-            const cv::Rect b(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
-                             stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
-            const cv::Moments m = cv::moments(labels(b) == i, true);
-            if (eccentricity(m) > config.maxEccentricity) continue;
-            blocks.push_back({cv::Point2f(b.x + static_cast<float>(m.m10 / m.m00), b.y + static_cast<float>(m.m01 / m.m00)), area});
-        }
+        const std::vector<EyeBlock> blocks = findBlocks(binary, config.minAreaRatio * faceArea,
+                                                        config.maxAreaRatio * faceArea, config.maxEccentricity);
         if (debug) debug->blocksKept += static_cast<int>(blocks.size());
 
-        cv::Mat rowSums;  // rule 1 is evaluated inside each implied face box
         const cv::Rect all(0, 0, size.width, size.height);
-        for (size_t i = 0; i < blocks.size(); ++i)
-            for (size_t j = i + 1; j < blocks.size(); ++j) {
-                const Block& a = blocks[i].centre.x <= blocks[j].centre.x ? blocks[i] : blocks[j];
-                const Block& b = &a == &blocks[i] ? blocks[j] : blocks[i];
-                if (std::min(a.area, b.area) < config.minAreaSimilarity * std::max(a.area, b.area)) continue;  // rule 3
-                const cv::Point2f d = b.centre - a.centre;
-                const double distance = std::hypot(d.x, d.y);
-                if (distance < config.minDistance * canonical || distance > config.maxDistance * canonical) continue;  // rule 4
-                if (std::abs(d.y) > maxTilt * d.x) continue;
-                // The face this pair implies (eq. 4.12) must be skin and lie mostly in the crop.
-                const cv::Rect2d implied = faceFromEyes(a.centre, b.centre, boxConfig, 0.0).boundingBox();
-                const cv::Rect boxPx = cv::Rect(cvFloor(implied.x), cvFloor(implied.y), cvCeil(implied.width), cvCeil(implied.height));
-                const cv::Rect inside = boxPx & all;
-                if (inside.area() < 0.5 * boxPx.area() || inside.height < 4) continue;
-                if (cv::countNonZero(region(inside)) < config.minFaceSkin * boxPx.area()) continue;
-                // Rule 1: the eye row is near the peak of the valley projection in the box's upper part.
-                const int upperRows = std::max(2, static_cast<int>(config.upperFraction * inside.height));
-                const int first = static_cast<int>(config.skipTopFraction * inside.height);
-                if (first + 1 >= upperRows) continue;
-                const cv::Rect upper(inside.x, inside.y, inside.width, upperRows);
-                const int peakRow = upper.y + projectionPeakRow(valley(upper), first, upperRows);
-                const double eyeRow = 0.5 * (a.centre.y + b.centre.y);
-                if (std::abs(eyeRow - peakRow) > config.peakTolerance * boxPx.height) continue;
-                const double r = patchCorrelation(face, a.centre, b.centre, patchRadius, config.mirrorSecondEye);  // rule 5
-                if (debug) debug->pairsTested++, debug->bestCorrelation = std::max(debug->bestCorrelation, r);
-                if (r <= config.minCorrelation) continue;
-                const float back = static_cast<float>(1.0 / scale);
-                found.push_back(EyePair{a.centre * back, b.centre * back, r});
-            }
+        const auto passesFaceBox = [&](const EyeBlock& a, const EyeBlock& b) {
+            // The face this pair implies (eq. 4.12) must be skin and lie mostly in the crop.
+            const cv::Rect2d implied = faceFromEyes(a.centre, b.centre, boxConfig, 0.0).boundingBox();
+            const cv::Rect box(cvFloor(implied.x), cvFloor(implied.y), cvCeil(implied.width), cvCeil(implied.height));
+            const cv::Rect inside = box & all;
+            if (inside.area() < 0.5 * box.area() || inside.height < 4) return false;
+            if (cv::countNonZero(c.region(inside)) < config.minFaceSkin * box.area()) return false;
+            // Rule 1: the eye row is near the peak of the valley projection in the box's upper part.
+            const int upperRows = std::max(2, static_cast<int>(config.upperFraction * inside.height));
+            const int first = static_cast<int>(config.skipTopFraction * inside.height);
+            if (first + 1 >= upperRows) return false;
+            const cv::Rect upper(inside.x, inside.y, inside.width, upperRows);
+            const int peakRow = upper.y + projectionPeakRow(c.valley(upper), first, upperRows);
+            return std::abs(0.5 * (a.centre.y + b.centre.y) - peakRow) <= config.peakTolerance * box.height;
+        };
+        const float back = static_cast<float>(1.0 / scale);
+        forEachEyePair(blocks, PairRules(config, canonical), [&](const EyeBlock& a, const EyeBlock& b) {
+            if (!passesFaceBox(a, b)) return;
+            const double r = pairCorrelation(c.face, a, b, canonical, config, debug);
+            if (r > config.minCorrelation) found.push_back(EyePair{a.centre * back, b.centre * back, r});
+        });
     }
     return found;
 }

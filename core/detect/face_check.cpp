@@ -1,7 +1,6 @@
 #include "core/detect/face_check.h"
 
 #include "core/detect/eyes.h"
-#include "core/detect/linear_warp.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -67,31 +66,17 @@ double ratio(double a, double b) {
 
 }  // namespace
 
-// warpAffine's own fixed-point mapping (10 fractional bits, rounding as cvRound), evaluated for the
-// rectangle's pixels only: the skin test reads two small boxes of the face, and warping all of it
-// cost more than the rest of a rejected pair's test (eighth round).
-double warpedMean(const cv::Mat& image, const cv::Matx23d& m, cv::Size size, cv::Rect r) {
-    r &= cv::Rect(0, 0, size.width, size.height);
-    if (r.area() <= 0) return 0.0;
-    constexpr int kBits = 10;
-    constexpr double kScale = 1 << kBits;
-    constexpr int kMaxWidth = 64;  // wider rectangles (none in the face check) in several strips
+double sampledMean(const cv::Mat& image, const cv::Matx23d& m, cv::Rect box) {
+    if (box.area() <= 0) return 0.0;
     long sum = 0;
-    for (int strip = r.x; strip < r.x + r.width; strip += kMaxWidth) {
-        const int end = std::min(strip + kMaxWidth, r.x + r.width);
-        int dx[kMaxWidth], dy[kMaxWidth];  // warpAffine's per-column terms (its adelta, bdelta)
-        for (int x = strip; x < end; ++x)
-            dx[x - strip] = cvRound(m(0, 0) * x * kScale), dy[x - strip] = cvRound(m(1, 0) * x * kScale);
-        for (int y = r.y; y < r.y + r.height; ++y) {
-            const int x0 = cvRound((m(0, 1) * y + m(0, 2)) * kScale) + (1 << (kBits - 1));
-            const int y0 = cvRound((m(1, 1) * y + m(1, 2)) * kScale) + (1 << (kBits - 1));
-            for (int i = 0; i < end - strip; ++i) {
-                const int sx = (x0 + dx[i]) >> kBits, sy = (y0 + dy[i]) >> kBits;
-                if (sx >= 0 && sy >= 0 && sx < image.cols && sy < image.rows) sum += image.at<uchar>(sy, sx);
-            }
+    for (int y = box.y; y < box.y + box.height; ++y) {
+        const double rowX = m(0, 1) * y + m(0, 2), rowY = m(1, 1) * y + m(1, 2);
+        for (int x = box.x; x < box.x + box.width; ++x) {
+            const int sx = cvRound(m(0, 0) * x + rowX), sy = cvRound(m(1, 0) * x + rowY);
+            if (sx >= 0 && sy >= 0 && sx < image.cols && sy < image.rows) sum += image.at<uchar>(sy, sx);
         }
     }
-    return static_cast<double>(sum) * (1.0 / r.area());  // as cv::mean scales its sum
+    return static_cast<double>(sum) / box.area();
 }
 
 FaceEvidence measureFace(const cv::Mat& grey, const cv::Mat& skin, cv::Point2f leftEye, cv::Point2f rightEye,
@@ -115,21 +100,21 @@ FaceEvidence measureFace(const cv::Mat& grey, const cv::Mat& skin, cv::Point2f l
 
     // Nose, cheeks and upper lip: between the pupils, from just under the eyes to above the mouth.
     const cv::Rect cheeks(cvRound(l.x), cvRound(l.y + 0.35 * d), cvRound(d), cvRound(0.95 * d));
-    e.cheekSkin = warpedMean(skin, toImage, size, cheeks) / 255.0;
-    e.bridgeSkin = warpedMean(skin, toImage, size, centred({0.5f * (l.x + r.x), l.y}, 0.4 * d, 0.4 * d)) / 255.0;
+    e.cheekSkin = sampledMean(skin, toImage, cheeks) / 255.0;
+    e.bridgeSkin = sampledMean(skin, toImage, centred({0.5f * (l.x + r.x), l.y}, 0.4 * d, 0.4 * d)) / 255.0;
     if (e.cheekSkin < skinFloor) return e;
 
     cv::Mat face;
-    warpLinear(grey, face, toImage, size);
+    cv::warpAffine(grey, face, cv::Mat(toImage), size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);
 
     // Rule 5 with the document's patch radius scaled to the face width (EyeConfig::patchRadiusFraction).
     const int radius = std::max(2, static_cast<int>(std::lround(eyes.patchRadiusFraction * size.width)));
-    e.correlation = patchCorrelation(face, l, r, radius, eyes.mirrorSecondEye);
+    e.correlation = patchCorrelation(face, l, r, radius, true);
 
     // Face structure (ours; the relations of Sinha's ratio template): each eye is darker than the
     // nose bridge between the eyes and than the cheek under it. An eye's grey is its darkest
-    // iris-sized spot near the block (fifth round), not the block's mean: behind a bright spectacle
-    // lens or a lid highlight the pupil stays dark.
+    // iris-sized spot near the block, not the block's mean: behind a bright spectacle lens or a lid
+    // highlight the pupil stays dark.
     const int reach = static_cast<int>(std::lround(scan.eyeSpotReach * d));
     cv::Mat sums;
     cv::integral(face, sums, CV_32S);
@@ -163,7 +148,7 @@ bool hasFaceContrasts(const FaceEvidence& e, const ScanConfig& scan, double slac
 }
 
 bool acceptFace(const FaceEvidence& e, const ScanConfig& scan) {
-    return fitsSkin(e, scan) && e.correlation > scan.minCorrelation && hasFaceContrasts(e, scan);
+    return fitsSkin(e, scan) && hasFaceContrasts(e, scan);
 }
 
 double faceScore(const FaceEvidence& e) {

@@ -28,10 +28,10 @@ cv::Matx23d normalisedFaceToImage(cv::Point2f leftEye, cv::Point2f rightEye, con
 cv::Size normalisedFaceSize(const ScanConfig& scan, const FaceBoxConfig& box);
 cv::Point2f normalisedEye(bool right, const ScanConfig& scan, const FaceBoxConfig& box);
 
-// The mean of `rect` (clipped to `size`; 0 when empty) in the nearest-neighbour warp of the CV_8U
-// image by toImage (cv::warpAffine with INTER_NEAREST | WARP_INVERSE_MAP, BORDER_CONSTANT 0, to
-// `size`), the same value, without warping the rest.
-double warpedMean(const cv::Mat& image, const cv::Matx23d& toImage, cv::Size size, cv::Rect rect);
+// The mean of the CV_8U image over `box`, a box of the normalised face, each of its pixels sampled at
+// the nearest image pixel to where toImage maps it (0 outside the image): the face check reads two
+// small boxes of the skin mask, cheaper so than by warping the whole face.
+double sampledMean(const cv::Mat& image, const cv::Matx23d& toImage, cv::Rect box);
 
 // The evidence for the pair. The grey measurements (the costlier half) are left at their defaults when
 // the cheeks' skin fraction is below skinFloor (0: always measured): the caller passes the least cheek
@@ -46,7 +46,7 @@ bool fitsSkin(const FaceEvidence& e, const ScanConfig& scan);
 // The contrast part: each eye darker than bridge and cheek, the mouth darker than the nose band,
 // each ratio at most its bound plus `slack`.
 bool hasFaceContrasts(const FaceEvidence& e, const ScanConfig& scan, double slack = 0.0);
-// Both parts and rule 5.
+// Both parts.
 bool acceptFace(const FaceEvidence& e, const ScanConfig& scan);
 
 // One number to rank overlapping hypotheses: rule 5's correlation plus the three contrasts.

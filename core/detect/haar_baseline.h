@@ -1,6 +1,6 @@
 #pragma once
-// The Viola-Jones baseline of issue 6: OpenCV's haarcascade_frontalface_default.xml with
-// scaleFactor 1.1, minNeighbors 5, minSize 20x20 on the histogram-equalised grey image.
+// The Viola-Jones baseline the detector is compared with: OpenCV's haarcascade_frontalface_default.xml
+// with scaleFactor 1.1, minNeighbors 5, minSize 20x20 on the histogram-equalised grey image.
 
 #include "core/util/result.h"
 

@@ -1,6 +1,6 @@
 #pragma once
-// Scoring detections against ground truth (issue 6, faces-dev/BASELINE.md): IoU >= 0.4, greedy
-// one-to-one by IoU; unmatched detections that touch an ignore box are not false positives.
+// Scoring detections against ground truth: a hit is IoU >= 0.4, matched greedily one to one by IoU;
+// unmatched detections that touch an ignore box are not false positives.
 
 #include <opencv2/core.hpp>
 

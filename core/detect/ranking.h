@@ -22,9 +22,9 @@ bool isUnderFace(const Face& lower, const Face& upper, const ScanConfig& scan, c
 bool isPartOf(const Face& inner, const Face& outer, const ScanConfig& scan);
 
 // Drops faces under another face and parts of another face (scan on only), then keeps the
-// better-supported (Face::eyeSupport), then better-scoring, of faces whose boxes overlap by more than duplicateIoU or share more than
-// ScanConfig::maxContainment of the smaller box (with the scan off, the document's search alone,
-// only the IoU rule applies, as before).
+// better-supported (Face::eyeSupport), then better-scoring, of faces whose boxes overlap by more than
+// duplicateIoU or share more than ScanConfig::maxContainment of the smaller box (with the scan off, the
+// document's search alone, only the IoU rule applies).
 std::vector<Face> rankFaces(std::vector<Face> faces, const DetectorConfig& config);
 
 }  // namespace mf::detect

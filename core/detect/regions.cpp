@@ -49,15 +49,15 @@ bool passesAspectRule(cv::Size size, double maxAspect) {
 namespace {
 
 // Labels the mask and calls visit(box, regionMask, area) for every region of at least minArea, in
-// cv::connectedComponents' order.
+// raster order of their first pixels.
 template <class Visit>
 void forEachRegion(const cv::Mat& mask, double minArea, Visit visit) {
     RunComponents found;  // not shared: visit labels parts of the region
     found.find(mask, 8);
-    for (const int i : found.labelOrder()) {
-        const RunComponent& region = found.components()[static_cast<size_t>(i)];
+    for (size_t i = 0; i < found.components().size(); ++i) {
+        const RunComponent& region = found.components()[i];
         if (static_cast<double>(region.area) < minArea) continue;
-        visit(region.box, found.mask(i), static_cast<int>(region.area));
+        visit(region.box, found.mask(static_cast<int>(i)), static_cast<int>(region.area));
     }
 }
 

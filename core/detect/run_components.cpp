@@ -5,9 +5,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstring>
-#include <limits>
 #include <numeric>
-#include <tuple>
 
 namespace mf::detect {
 namespace {
@@ -60,7 +58,7 @@ std::int64_t squaresUpTo(std::int64_t k) {
 void addRun(RunComponent& c, const PixelRun& r) {
     const std::int64_t a = r.x0, b = r.x1, count = b - a + 1, row = r.y;
     const std::int64_t sx = (a + b) * count / 2;
-    if (c.runs++ == 0) c.box = {r.x0, r.y, 0, 0};
+    if (c.area == 0) c.box = {r.x0, r.y, 0, 0};
     const int x1 = std::max(c.box.x + c.box.width - 1, r.x1), x0 = std::min(c.box.x, r.x0);
     c.box = {x0, c.box.y, x1 - x0 + 1, r.y - c.box.y + 1};
     c.area += count, c.x += sx, c.y += row * count;
@@ -90,7 +88,6 @@ void RunComponents::find(const cv::Mat& binary, int connectivity, bool ofSet) {
     // Union-find; the root of a set is its smallest run, so its first in raster order.
     parent_.resize(runs_.size());
     std::iota(parent_.begin(), parent_.end(), 0);
-    adjacencies_.assign(runs_.size(), 0);
     const auto root = [this](int i) {
         while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
         return i;
@@ -103,8 +100,7 @@ void RunComponents::find(const cv::Mat& binary, int connectivity, bool ofSet) {
             for (int a = above; a < rowStart_[y] && runs_[a].x0 <= runs_[i].x1 + reach; ++a) {
                 int ra = root(a), ri = root(i);
                 if (ra > ri) std::swap(ra, ri);
-                if (ra != ri) parent_[ri] = ra, adjacencies_[ra] += adjacencies_[ri];
-                ++adjacencies_[ra];
+                parent_[ri] = ra;
             }
         }
     }
@@ -117,29 +113,11 @@ void RunComponents::find(const cv::Mat& binary, int connectivity, bool ofSet) {
             componentOfRun_[i] = static_cast<int>(components_.size());
             components_.push_back({});
             components_.back().firstRun = i;
-            components_.back().adjacencies = adjacencies_[i];
         } else {
             componentOfRun_[i] = componentOfRun_[r];
         }
         addRun(components_[componentOfRun_[i]], runs_[i]);
     }
-}
-
-std::vector<int> RunComponents::labelOrder() const {
-    // A component's first block: the least (block row, block column) over its runs.
-    std::vector<std::tuple<int, int, int>> first;  // (block row, block column, index)
-    first.reserve(components_.size());
-    for (size_t c = 0; c < components_.size(); ++c)
-        first.emplace_back(components_[c].box.y / 2, std::numeric_limits<int>::max(), c);
-    for (size_t i = 0; i < runs_.size(); ++i) {
-        auto& [blockRow, blockColumn, index] = first[componentOfRun_[i]];
-        if (runs_[i].y / 2 == blockRow) blockColumn = std::min(blockColumn, runs_[i].x0 / 2);
-    }
-    std::sort(first.begin(), first.end());
-    std::vector<int> order;
-    order.reserve(first.size());
-    for (const auto& f : first) order.push_back(std::get<2>(f));
-    return order;
 }
 
 void RunComponents::draw(int index, cv::Mat& image, uchar value, cv::Point offset) const {

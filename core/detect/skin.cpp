@@ -28,15 +28,10 @@ bool inRgbSkinTable(int r, int g, int b, const SkinConfig& config) {
 }
 
 bool isSkinPixel(int r, int g, int b, const SkinConfig& config) {
-    if (config.requireRgbOrder && !(r > g && g > b)) return false;  // eq. 4.3
-    if (config.useRgbTable && !inRgbSkinTable(r, g, b, config)) return false;
-    if (config.useYCbCrRanges) {  // eq. 3.25
-        const YCbCr c = rgbToYCbCr(r, g, b);
-        if (c.y < config.yMin || c.y > config.yMax || c.cb < config.cbMin || c.cb > config.cbMax ||
-            c.cr < config.crMin || c.cr > config.crMax)
-            return false;
-    }
-    return true;
+    if (!(r > g && g > b) || !inRgbSkinTable(r, g, b, config)) return false;  // eq. 4.3, Table 4.1
+    const YCbCr c = rgbToYCbCr(r, g, b);                                          // eq. 3.25
+    return c.y >= config.yMin && c.y <= config.yMax && c.cb >= config.cbMin && c.cb <= config.cbMax &&
+           c.cr >= config.crMin && c.cr <= config.crMax;
 }
 
 cv::Mat segmentSkin(const cv::Mat& bgr, const SkinConfig& config) {

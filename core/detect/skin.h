@@ -11,7 +11,7 @@ namespace mf::detect {
 // Table 4.1 (Pham-Ngoc 2007): the explicit RGB skin boundaries, band by band of R.
 bool inRgbSkinTable(int r, int g, int b, const SkinConfig& config);
 
-// Eq. 4.2: delta(P) = 1 when every enabled rule holds for the pixel.
+// Eq. 4.2: delta(P) = 1 when R > G > B (eq. 4.3), Table 4.1 and eq. 3.25 hold for the pixel.
 bool isSkinPixel(int r, int g, int b, const SkinConfig& config);
 
 // The binary skin mask (CV_8U, 255 = skin) of a luminance-normalised BGR image.

@@ -1,5 +1,5 @@
 #pragma once
-// An image-adaptive skin model (ours, sixth round; AdaptiveSkinConfig, README "Adaptive skin"): a
+// An image-adaptive skin model (ours; AdaptiveSkinConfig, README "Adaptive skin"): a
 // Gaussian in CbCr (eq. 3.2) fitted to the cheeks of the faces in the photo that the eye cascade
 // vouches for, then used to drop the other faces whose cheeks are not that colour. The fixed
 // boxes of Table 4.1 and eq. 3.25 cover every skin under every light, and with it warm wood,

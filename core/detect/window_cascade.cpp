@@ -1,6 +1,6 @@
 #include "core/detect/window_cascade.h"
 
-#include "core/detect/linear_warp.h"
+#include <opencv2/imgproc.hpp>
 
 #include <bit>
 #include <cmath>
@@ -269,7 +269,8 @@ int WindowCascade::windowsAt(const cv::Mat& grey, cv::Point2f point, cv::Point2f
         const cv::Point2d e = cv::Point2d(along) * pixel, n(-e.y, e.x);
         const cv::Point2d c(0.5 * side.width, 0.5 * side.height);
         const cv::Matx23d toImage(e.x, n.x, point.x - c.x * e.x - c.y * n.x, e.y, n.y, point.y - c.x * e.y - c.y * n.y);
-        warpLinear(grey, crop_, toImage, side);
+        cv::warpAffine(grey, crop_, cv::Mat(toImage), side, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                       cv::BORDER_REPLICATE);
         integrate();
         int window = index;
         for (int y = 0; y <= 2 * reach; y += 2) {

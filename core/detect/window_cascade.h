@@ -1,13 +1,14 @@
 #pragma once
 // A Haar cascade run only on windows around one point of a hypothesis, at the sizes its eye distance
 // implies, in the frame of its eye line (ours, a deviation from chapter 4; README "Eye check", "Face
-// cascade: route", "Face cascade: veto"): Debian opencv-data's haarcascade_eye.xml at each eye of a pair (the eye
-// check) and haarcascade_frontalface_default.xml at the face centre it implies (FaceCascadeConfig).
-// The face check's ratio cues measure brightness relations that nostrils, lids and clutter share
-// with eyes; a classifier trained on eye or face appearance is evidence of a different kind. The
-// cascade is evaluated here, with OpenCV's arithmetic for each window, on four neighbouring windows
-// at a time in vector lanes (cv::CascadeClassifier::detectMultiScale scans whole images: about 1 ms
-// per eye crop and 3-5 ms per face crop, against a few hundred windows needed).
+// cascade: route", "Face cascade: veto"): Debian opencv-data's haarcascade_eye.xml at each eye of a
+// pair (the eye check) and haarcascade_frontalface_default.xml at the face centre it implies
+// (FaceCascadeConfig). The face check's ratio cues measure brightness relations that nostrils, lids
+// and clutter share with eyes; a classifier trained on eye or face appearance is evidence of a
+// different kind. The cascade is evaluated here with OpenCV's arithmetic for each window, four
+// neighbouring windows at a time in vector lanes, and a count stops as soon as it is decided:
+// cv::CascadeClassifier::detectMultiScale scans every window of a crop, which doubles the detector's
+// time (README, "OpenCV replicas").
 
 #include "core/detect/config.h"
 #include "core/util/result.h"
@@ -44,7 +45,7 @@ public:
     // Where a count of windowsAt stopped: the windows evaluated so far (in windowsAt's order) and how
     // many of them were accepted. Passing it again with a larger `enough` goes on from there instead
     // of evaluating the same windows again (a pair's eye confirmed by one window, then counted for
-    // its support; ninth round); the result equals windowsAt's with that `enough`.
+    // its support); the result equals windowsAt's with that `enough`.
     struct WindowCount {
         int evaluated = 0;
         int accepted = 0;
@@ -89,8 +90,8 @@ private:
         int rects;
         float threshold;
         // The leaf for feature >= threshold ([0]) and < threshold ([1]), picked by index, not by a
-        // branch: the comparison is unpredictable, and a mispredicted branch per stump was half of
-        // the cascade's time (eighth round).
+        // branch: the comparison is unpredictable, and a mispredicted branch per stump would cost
+        // about half of the cascade's time.
         float leaves[2];
     };
     struct Offsets {
@@ -123,7 +124,8 @@ private:
     std::vector<Stump> stumps_;
     std::vector<Stage> stages_;
     Offsets rowOffsets_, batchOffsets_;  // for acceptsWindow's integral images and windowsAt's crops
-    // Reused between calls (DESIGN.md convention 3): the current crop and its integral images.
+    // Reused between calls, so that a count allocates nothing once warm: the current crop and its
+    // integral images.
     cv::Mat crop_, squares_;
     std::vector<int> columns_;
 };

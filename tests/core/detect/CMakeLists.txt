@@ -12,10 +12,8 @@ add_executable(detect_tests
   test_face_check.cpp
   test_window_cascade.cpp
   test_eye_scan.cpp
-  test_block_components.cpp
   test_run_components.cpp
   test_area_resize.cpp
-  test_linear_warp.cpp
   test_face_box.cpp
   test_ranking.cpp
   test_detector.cpp

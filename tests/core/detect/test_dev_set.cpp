@@ -1,6 +1,6 @@
-// The photo-set evaluations (issue 6): the chapter-4 detector and the Haar baseline on the same photos,
-// faces-dev (../shared) and faces-extra (scripts/fetch-faces-extra). Floors sit slightly below the
-// measured figures so that a regression fails.
+// The photo-set evaluations: the chapter-4 detector and the Haar baseline on the same photos, faces-dev
+// (../shared) and faces-extra (scripts/fetch-faces-extra), scored by IoU against the annotated boxes.
+// Floors sit slightly below the measured figures (README, "Measured") so that a regression fails.
 
 #include "core/detect/detector.h"
 #include "core/detect/evaluation.h"
@@ -54,10 +54,8 @@ TEST_CASE("faces-dev: detection figures against the Haar baseline", "[detect][de
                  << viola.faces << " FP " << viola.falsePositives);
     CHECK(mine.images == 12);
     CHECK(mine.faces == 28);
-    // Measured at the default pyramid: 26/28 hits, 0 false positives (README, eighth round: the strict
-    // binarisation with both eyes confirmed; 23/3 before; the mean over 16 pyramid phases, which the
-    // README judges by, went from 21.44/2.5 to 23.0/1.94, and to 23.62/1.19 with the eleventh round's
-    // face cascade and eye-line tilt). The detection-rate target (>= 86.15 % and >= Haar's 24, i.e. 25) and the
+    // Measured at the default pyramid: 26/28 hits, 0 false positives (23.62/1.19 on the mean over 16
+    // pyramid phases). The detection-rate target (>= 86.15 % and >= Haar's 24, i.e. 25) and the
     // false-positive target (<= Haar's 3) are met at this pyramid.
     CHECK(mine.hits >= 25);
     CHECK(mine.falsePositives <= 1);
@@ -72,9 +70,8 @@ TEST_CASE("faces-extra: detection figures on the second set against the Haar bas
                  << viola.faces << " FP " << viola.falsePositives);
     CHECK(mine.images == 7);
     CHECK(mine.faces == 24);
-    // Measured at the default pyramid (eleventh round: the face cascade's route and veto, tilt up to
-    // 35 degrees): 18/24 hits, 3 false positives (13/6 in the tenth round); Haar 18/24 with 20. The
-    // 86.15 % detection-rate target is not met here.
+    // Measured at the default pyramid: 18/24 hits, 3 false positives (18.00/2.88 on the 16-phase mean);
+    // Haar 18/24 with 20. The 86.15 % detection-rate target is not met here.
     CHECK(mine.hits >= 17);
     CHECK(mine.falsePositives <= 4);
     CHECK(viola.hits == 18);

@@ -122,8 +122,8 @@ TEST_CASE("scanFaces: the local valley rule finds the eyes of a dim face that th
     config.scan.localValley = DetectorConfig{}.scan.localValley;
     const std::vector<Face> faces = scanFaces(grey, skin, config);
     REQUIRE(faces.size() == 1);
-    // Within 8 % of the 50 px eye distance: the level that finds it at pyramid step 1.19 puts the
-    // left block's centre 3.3 px off (3 px was the bound at step 1.4).
+    // Within 8 % of the 50 px eye distance: the level that finds it puts the left block's centre 3.3 px
+    // off.
     CHECK(cv::norm(faces[0].leftEye - cv::Point2f(125, 140)) < 4.0);
     CHECK(cv::norm(faces[0].rightEye - cv::Point2f(175, 140)) < 4.0);
 }

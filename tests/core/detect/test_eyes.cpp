@@ -27,6 +27,36 @@ TEST_CASE("eccentricity: 0 for a disc, near 1 for a line", "[detect][eyes]") {
     CHECK(eccentricity(cv::moments(line, true)) > 0.99);
 }
 
+TEST_CASE("findBlocks keeps the blocks within rule 2's areas and rule 3's eccentricity", "[detect][eyes]") {
+    cv::Mat binary = cv::Mat::zeros(40, 60, CV_8U);
+    cv::ellipse(binary, {10, 10}, {4, 3}, 0, 0, 360, 255, cv::FILLED);  // an eye-like blob, area about 40
+    binary(cv::Rect(30, 5, 20, 1)).setTo(255);                          // a line: eccentricity near 1
+    binary.at<uchar>(35, 55) = 255;                                     // a speck
+    cv::ellipse(binary, {20, 30}, {10, 6}, 0, 0, 360, 255, cv::FILLED); // a large blob
+    const auto blocks = findBlocks(binary, 10, 100, 0.97, {100, 200});
+    REQUIRE(blocks.size() == 1);
+    CHECK(cv::norm(blocks[0].centre - cv::Point2f(110, 210)) < 0.25);  // its centre, offset
+    CHECK(blocks[0].area == cv::countNonZero(binary(cv::Rect(0, 0, 20, 20))));
+    CHECK(findBlocks(binary, 10, 1000, 0.97).size() == 2);   // and the large blob
+    CHECK(findBlocks(binary, 10, 1000, 1.0).size() == 3);    // and the line
+    CHECK(findBlocks(binary, 0, 1000, 1.0).size() == 4);     // and the speck
+}
+
+TEST_CASE("PairRules: similar areas, rule 4's distance band and the tilt bound", "[detect][eyes]") {
+    EyeConfig config;
+    config.maxTiltDegrees = 30.0;
+    const PairRules rules(config, 100.0);  // eye distances 25 to 50 px
+    const EyeBlock left{{10, 50}, 40.0};
+    CHECK(rules.accept(left, {{45, 50}, 40.0}));
+    CHECK(rules.accept(left, {{45, 50}, 10.0}));        // a quarter of the area: still similar
+    CHECK_FALSE(rules.accept(left, {{45, 50}, 9.0}));
+    CHECK_FALSE(rules.accept(left, {{30, 50}, 40.0}));  // 20 px: too close
+    CHECK_FALSE(rules.accept(left, {{65, 50}, 40.0}));  // 55 px: too far
+    CHECK(rules.accept(left, {{40, 67}, 40.0}));        // 29.5 degrees
+    CHECK_FALSE(rules.accept(left, {{40, 68}, 40.0}));  // 31 degrees
+    CHECK_FALSE(rules.accept(left, {{10, 85}, 40.0}));  // vertical
+}
+
 TEST_CASE("patchCorrelation (eq. 4.9) of mirror-image eyes", "[detect][eyes]") {
     cv::Mat grey(40, 80, CV_8U, cv::Scalar(180));
     cv::ellipse(grey, {18, 20}, {8, 4}, 20, 0, 360, 40, cv::FILLED);

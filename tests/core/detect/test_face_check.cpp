@@ -5,6 +5,9 @@
 #include <catch2/catch.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 using namespace mf::detect;
 
 namespace {
@@ -76,7 +79,7 @@ TEST_CASE("measureFace: an eye is its darkest iris-sized spot, so a bright lens 
     const FaceEvidence spot = measureFace(grey, skin, face.leftEye, face.rightEye, scan, EyeConfig{}, FaceBoxConfig{});
     CHECK(spot.eyeCheekRatio < 0.7);
     CHECK(spot.eyeBridgeRatio < 0.7);
-    scan.eyeSpotSize = 0.3;  // the fourth round's eye value: the mean of the 0.3 d box at the block
+    scan.eyeSpotSize = 0.3;  // the mean of the 0.3 d box at the block instead of the darkest spot
     scan.eyeSpotReach = 0.0;
     const FaceEvidence mean = measureFace(grey, skin, face.leftEye, face.rightEye, scan, EyeConfig{}, FaceBoxConfig{});
     CHECK(mean.eyeCheekRatio > 0.9);
@@ -111,25 +114,34 @@ TEST_CASE("measureFace with a skin floor: the same evidence on skin, only the sk
     CHECK(half.correlation == full.correlation);
 }
 
-TEST_CASE("warpedMean equals the mean of the nearest-neighbour warp over the rectangle", "[detect][facecheck]") {
-    cv::Mat image(120, 160, CV_8U);
+TEST_CASE("sampledMean: the mean of the nearest-neighbour warp over the box", "[detect][facecheck]") {
+    // A skin-like mask (blobs of 0 and 255): where a box pixel maps close to the middle between two image
+    // pixels, cv::warpAffine's fixed-point positions may pick the other one, so the means agree to a few
+    // pixels of the box, not exactly.
+    cv::Mat mask(120, 160, CV_8U);
     cv::RNG rng(9);
-    rng.fill(image, cv::RNG::UNIFORM, 0, 256);
+    rng.fill(mask, cv::RNG::UNIFORM, 0, 256);
+    cv::GaussianBlur(mask, mask, {0, 0}, 4.0);
+    mask = mask > 128;
     const cv::Size size(67, 55);
-    int compared = 0;
+    int equal = 0;
     for (int t = 0; t < 400; ++t) {
-        // Scaled, rotated, shifted (partly off the image: the constant border counts as 0).
+        // Scaled, rotated, shifted (partly off the image, where the mask counts as 0).
         const double a = rng.uniform(0.2, 2.5), angle = rng.uniform(-0.6, 0.6);
         const cv::Matx23d m(a * std::cos(angle), -a * std::sin(angle), rng.uniform(-40.0, 170.0), a * std::sin(angle),
                             a * std::cos(angle), rng.uniform(-40.0, 130.0));
         cv::Mat warped;
-        cv::warpAffine(image, warped, cv::Mat(m), size, cv::INTER_NEAREST | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT, 0);
-        const cv::Rect rect(rng.uniform(-80, 60), rng.uniform(-5, 50), rng.uniform(1, 150), rng.uniform(1, 30));
-        const cv::Rect inside = rect & cv::Rect({0, 0}, size);
-        const double expected = inside.area() > 0 ? cv::mean(warped(inside))[0] : 0.0;
+        cv::warpAffine(mask, warped, cv::Mat(m), size, cv::INTER_NEAREST | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT, 0);
+        const cv::Rect box = cv::Rect(rng.uniform(0, 50), rng.uniform(0, 40), rng.uniform(1, 30), rng.uniform(1, 30)) &
+                             cv::Rect({0, 0}, size);
+        const double expected = cv::mean(warped(box))[0];
         INFO("trial " << t);
-        REQUIRE(warpedMean(image, m, size, rect) == expected);
-        ++compared;
+        const double difference = std::abs(sampledMean(mask, m, box) - expected);
+        CHECK(difference <= 255.0 * std::max(2.0, 0.02 * box.area()) / box.area());
+        equal += difference == 0.0;
     }
-    CHECK(compared == 400);
+    CHECK(equal > 300);  // mostly the very same pixels
+    CHECK(sampledMean(mask, cv::Matx23d(1, 0, 0, 0, 1, 0), {}) == 0.0);
+    const cv::Matx23d shift(1, 0, 5, 0, 1, 7);  // whole pixels: exactly the image's own mean
+    CHECK(sampledMean(mask, shift, {0, 0, 30, 20}) == cv::mean(mask(cv::Rect(5, 7, 30, 20)))[0]);
 }

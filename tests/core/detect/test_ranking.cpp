@@ -86,7 +86,7 @@ TEST_CASE("rankFaces keeps a pair inside a wider one when the eye cascade suppor
     const DetectorConfig config;
     Face wide = face(90, 100, 34, 1.2);  // an eye and an ear of the same face
     Face eyes = face(100, 101, 22, 0.8);
-    CHECK(isPartOf(eyes, wide, config.scan));  // no support measured: the parts rule as before
+    CHECK(isPartOf(eyes, wide, config.scan));  // no support measured: the parts rule alone
     eyes.eyeSupport = 2;
     wide.eyeSupport = 0;
     CHECK_FALSE(isPartOf(eyes, wide, config.scan));

@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <cstdint>
+#include <tuple>
 #include <vector>
 
 using namespace mf::detect;
@@ -20,7 +22,8 @@ cv::Mat noiseBands(cv::RNG& rng, int t) {
 
 }  // namespace
 
-TEST_CASE("RunComponents gives cv::connectedComponentsWithStats' components, stats and label order", "[detect][runs]") {
+TEST_CASE("RunComponents gives the components cv::connectedComponentsWithStats labels, in raster order",
+          "[detect][runs]") {
     cv::RNG rng(4);
     int compared = 0;
     for (int t = 0; t < 120; ++t) {
@@ -29,27 +32,30 @@ TEST_CASE("RunComponents gives cv::connectedComponentsWithStats' components, sta
             for (const bool ofSet : {true, false}) {
                 const cv::Mat pixels = ofSet ? binary : binary == 0;
                 cv::Mat labels, stats, centroids;
-                const int algorithm = t % 2 ? cv::CCL_DEFAULT : cv::CCL_GRANA;  // the eye and region searches' choices
-                const int count =
-                    cv::connectedComponentsWithStats(pixels, labels, stats, centroids, connectivity, CV_32S, algorithm);
+                const int count = cv::connectedComponentsWithStats(pixels, labels, stats, centroids, connectivity, CV_32S);
                 RunComponents found;
                 found.find(binary, connectivity, ofSet);
                 REQUIRE(static_cast<int>(found.components().size()) == count - 1);
-                std::vector<int> order(found.components().size());
-                for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-                if (connectivity == 8) order = found.labelOrder();  // 4: SAUF numbers them in raster order
-                for (int label = 1; label < count; ++label) {
-                    INFO("image " << t << ", connectivity " << connectivity << ", set " << ofSet << ", label "
-                                  << label);
-                    const int index = order[static_cast<size_t>(label - 1)];
-                    const RunComponent& c = found.components()[static_cast<size_t>(index)];
+                std::vector<bool> matched(static_cast<size_t>(count), false);
+                cv::Point previous(-1, -1);
+                for (size_t i = 0; i < found.components().size(); ++i) {
+                    const RunComponent& c = found.components()[i];
+                    // The label of the component's first pixel (its first run's start) identifies it.
+                    const PixelRun& first = found.runs()[static_cast<size_t>(c.firstRun)];
+                    const int label = labels.at<int>(first.y, first.x0);
+                    INFO("image " << t << ", connectivity " << connectivity << ", set " << ofSet << ", component " << i);
+                    REQUIRE(label > 0);
+                    CHECK_FALSE(matched[static_cast<size_t>(label)]);
+                    matched[static_cast<size_t>(label)] = true;
+                    CHECK(std::tie(first.y, first.x0) > std::tie(previous.y, previous.x));  // raster order
+                    previous = {first.x0, first.y};
                     const cv::Rect box(stats.at<int>(label, cv::CC_STAT_LEFT), stats.at<int>(label, cv::CC_STAT_TOP),
-                                       stats.at<int>(label, cv::CC_STAT_WIDTH),
-                                       stats.at<int>(label, cv::CC_STAT_HEIGHT));
+                                       stats.at<int>(label, cv::CC_STAT_WIDTH), stats.at<int>(label, cv::CC_STAT_HEIGHT));
                     REQUIRE(c.box == box);
                     CHECK(c.area == stats.at<int>(label, cv::CC_STAT_AREA));
                     const cv::Mat own = labels(box) == label;
-                    CHECK(cv::countNonZero(found.mask(index) != own) == 0);
+                    CHECK(cv::countNonZero(found.mask(static_cast<int>(i)) != own) == 0);
+                    // Exact integer sums, so the moments equal cv::moments' to the last bit.
                     const cv::Moments a = c.moments(), b = cv::moments(own, true);
                     CHECK((a.m00 == b.m00 && a.m10 == b.m10 && a.m01 == b.m01 && a.m20 == b.m20 && a.m11 == b.m11 &&
                            a.m02 == b.m02 && a.mu20 == b.mu20 && a.mu11 == b.mu11 && a.mu02 == b.mu02));
@@ -61,22 +67,22 @@ TEST_CASE("RunComponents gives cv::connectedComponentsWithStats' components, sta
     CHECK(compared > 5000);
 }
 
-TEST_CASE("RunComponents tells components with holes by their Euler number", "[detect][runs]") {
+TEST_CASE("RunComponents joins diagonal neighbours in 8-connectivity only", "[detect][runs]") {
     cv::Mat image = cv::Mat::zeros(12, 20, CV_8U);
-    cv::rectangle(image, {1, 1, 6, 6}, 255, 1);                        // a square ring: one hole
+    cv::rectangle(image, {1, 1, 6, 6}, 255, 1);                        // a square ring
     image.at<uchar>(3, 3) = 255;                                       // a pixel inside it: its own component
-    const cv::Point diamond[] = {{12, 2}, {11, 3}, {13, 3}, {12, 4}};  // 8-connected around (12, 3)
+    const cv::Point diamond[] = {{12, 2}, {11, 3}, {13, 3}, {12, 4}};  // touching only diagonally
     for (const cv::Point& p : diamond) image.at<uchar>(p) = 255;
     cv::rectangle(image, {15, 5, 3, 4}, 255, cv::FILLED);  // a solid block
     RunComponents found;
     found.find(image, 8);
     REQUIRE(found.components().size() == 4);
-    std::vector<bool> holes;
-    for (const RunComponent& c : found.components()) holes.push_back(c.hasHoles());
     // Raster order of first pixels: the ring (row 1), the diamond (row 2), the dot (row 3), the block.
-    CHECK(holes == std::vector<bool>{true, true, false, false});
-    CHECK(found.components()[2].area == 1);
-    CHECK(found.components()[3].area == 12);
+    std::vector<std::int64_t> areas;
+    for (const RunComponent& c : found.components()) areas.push_back(c.area);
+    CHECK(areas == std::vector<std::int64_t>{20, 4, 1, 12});
+    found.find(image, 4);
+    CHECK(found.components().size() == 7);  // the diamond's four pixels apart
 }
 
 TEST_CASE("RunComponents of an empty image, and of a full one", "[detect][runs]") {
@@ -87,5 +93,4 @@ TEST_CASE("RunComponents of an empty image, and of a full one", "[detect][runs]"
     REQUIRE(found.components().size() == 1);
     CHECK(found.components()[0].area == 9 * 13);
     CHECK(found.components()[0].box == cv::Rect(0, 0, 13, 9));
-    CHECK_FALSE(found.components()[0].hasHoles());
 }
