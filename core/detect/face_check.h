@@ -30,7 +30,7 @@ cv::Point2f normalisedEye(bool right, const ScanConfig& scan, const FaceBoxConfi
 
 // The mean of the CV_8U image over `box`, a box of the normalised face, each of its pixels sampled at
 // the nearest image pixel to where toImage maps it (0 outside the image): the face check reads two
-// small boxes of the skin mask, cheaper so than by warping the whole face.
+// small boxes of the skin mask, which costs less than warping the whole face.
 double sampledMean(const cv::Mat& image, const cv::Matx23d& toImage, cv::Rect box);
 
 // The evidence for the pair. The grey measurements (the costlier half) are left at their defaults when
