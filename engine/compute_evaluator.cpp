@@ -118,64 +118,72 @@ Result<std::unique_ptr<ComputeEvaluator>> ComputeEvaluator::create(Context& cont
     }
     e->seamCopy_ = pipeline(seam_copy_comp, 0);
     e->tabulate_ = pipeline(tabulate_columns_comp, 0);
-    if (Status s = e->setGrid(grid); !s) return s.error();
+    if (auto planned = e->setGrid(grid); !planned) return planned.error();
     return e;
 }
 
-Status ComputeEvaluator::setGrid(int grid) {
+Result<std::unique_ptr<ComputeEvaluator::GridBuffers>> ComputeEvaluator::setGrid(int grid) {
     if (grid < 2 || grid > 1024) return Error{"grid " + std::to_string(grid) + " is outside 2..1024"};
     grid_ = planComputeGrid(model_.createdSurfaces(), model_.patches(), model_.seams(), grid);
     std::vector<float> parameters;
-    std::vector<int> firstParameters;
+    firstParameters_.clear();
     for (const SurfaceGrid& g : grid_.surfaces) {
-        firstParameters.push_back(static_cast<int>(parameters.size()));
+        firstParameters_.push_back(static_cast<int>(parameters.size()));
         parameters.insert(parameters.end(), g.u.begin(), g.u.end());
         parameters.insert(parameters.end(), g.v.begin(), g.v.end());
     }
-    const Plan plan = planBlocks(firstParameters);
+    const Plan plan = planBlocks(firstParameters_);
     const auto& copies = grid_.seamCopies;
     static_assert(sizeof(copies[0]) == 2 * sizeof(int));  // seam_copy.comp's ivec2
     constexpr VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-    vertices_ = Buffer(context_, static_cast<VkDeviceSize>(vertexCount()) * sizeof(gpu::GpuVertex),
-                       storage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, MemoryUse::GpuOnly);
+    auto b = std::make_unique<GridBuffers>();
+    b->vertices = Buffer(context_, static_cast<VkDeviceSize>(vertexCount()) * sizeof(gpu::GpuVertex),
+                         storage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, MemoryUse::GpuOnly);
     // Row and column bases, indexed like the parameter table.
-    columns_ = Buffer(context_, parameters.size() * sizeof(gpu::GpuBasisColumn), storage, MemoryUse::GpuOnly);
-    parameters_ = Buffer(context_, parameters.size() * sizeof(float), storage, MemoryUse::GpuOnly);
-    parameters_.upload(0, std::as_bytes(std::span(parameters)));
-    copies_ = Buffer(context_, std::max<size_t>(copies.size(), 1) * sizeof(copies[0]), storage, MemoryUse::GpuOnly);
-    if (!copies.empty()) copies_.upload(0, std::as_bytes(std::span(copies)));
-    blockTable_ = Buffer(context_, plan.blocks.size() * sizeof(gpu::GpuGridBlock), storage, MemoryUse::GpuOnly);
-    blockTable_.upload(0, std::as_bytes(std::span(plan.blocks)));
-    runTable_ = Buffer(context_, plan.columnRuns.size() * sizeof(gpu::GpuColumnRun), storage, MemoryUse::GpuOnly);
-    runTable_.upload(0, std::as_bytes(std::span(plan.columnRuns)));
+    b->columns = Buffer(context_, parameters.size() * sizeof(gpu::GpuBasisColumn), storage, MemoryUse::GpuOnly);
+    b->parameters = Buffer(context_, parameters.size() * sizeof(float), storage, MemoryUse::GpuOnly);
+    b->parameters.upload(0, std::as_bytes(std::span(parameters)));
+    b->copies = Buffer(context_, std::max<size_t>(copies.size(), 1) * sizeof(copies[0]), storage, MemoryUse::GpuOnly);
+    if (!copies.empty()) b->copies.upload(0, std::as_bytes(std::span(copies)));
+    b->blockTable = Buffer(context_, plan.blocks.size() * sizeof(gpu::GpuGridBlock), storage, MemoryUse::GpuOnly);
+    b->blockTable.upload(0, std::as_bytes(std::span(plan.blocks)));
+    b->runTable = Buffer(context_, plan.columnRuns.size() * sizeof(gpu::GpuColumnRun), storage, MemoryUse::GpuOnly);
+    b->runTable.upload(0, std::as_bytes(std::span(plan.columnRuns)));
 
     const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kOutputBindings};
-    output_ = allocateDescriptorSet(context_.device(), outputLayout_.get(), std::span(&poolSize, 1));
-    const Buffer* output[kOutputBindings] = {&vertices_, &columns_, &parameters_, &copies_, &blockTable_, &runTable_};
-    writeStorageSet(context_.device(), output_.set, output);
+    b->output = allocateDescriptorSet(context_.device(), outputLayout_.get(), std::span(&poolSize, 1));
+    const Buffer* output[kOutputBindings] = {&b->vertices,   &b->columns,    &b->parameters,
+                                             &b->copies,     &b->blockTable, &b->runTable};
+    writeStorageSet(context_.device(), b->output.set, output);
+    tabulated_ = false;
+    std::swap(b, buffers_);
+    return b;
+}
 
-    // The grid rows' and columns' bases depend on the knots and the grid only, which never change:
-    // one tabulation serves every evaluation.
-    context_.runOnce([&](VkCommandBuffer cmd) {
-        GpuModel::recordUploadBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tabulate_.get());
-        const VkDescriptorSet sets[2] = {model_.descriptorSet(), output_.set};
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 2, sets, 0, nullptr);
-        for (int s = 0; s < model_.surfaceCount(); ++s) {
-            const SurfaceGrid& g = grid_.surfaces[static_cast<size_t>(s)];
-            const TabulationConstants push{s, static_cast<int>(g.u.size()), static_cast<int>(g.v.size()),
-                                           firstParameters[static_cast<size_t>(s)]};
-            vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
-            vkCmdDispatch(cmd, groups(g.u.size() + g.v.size()), 1, 1);
-        }
-    });
-    return {};
+// The grid rows' and columns' bases depend on the knots and the grid only, which never change:
+// one tabulation serves every evaluation of a grid.
+void ComputeEvaluator::recordTabulation(VkCommandBuffer cmd) const {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tabulate_.get());
+    for (int s = 0; s < model_.surfaceCount(); ++s) {
+        const SurfaceGrid& g = grid_.surfaces[static_cast<size_t>(s)];
+        const TabulationConstants push{s, static_cast<int>(g.u.size()), static_cast<int>(g.v.size()),
+                                       firstParameters_[static_cast<size_t>(s)]};
+        vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+        vkCmdDispatch(cmd, groups(g.u.size() + g.v.size()), 1, 1);
+    }
+    VkMemoryBarrier tabulated{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    tabulated.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+    tabulated.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1,
+                         &tabulated, 0, nullptr, 0, nullptr);
+    tabulated_ = true;
 }
 
 void ComputeEvaluator::record(VkCommandBuffer cmd, std::span<const char> only) const {
     GpuModel::recordUploadBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-    const VkDescriptorSet sets[2] = {model_.descriptorSet(), output_.set};
+    const VkDescriptorSet sets[2] = {model_.descriptorSet(), buffers_->output.set};
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 2, sets, 0, nullptr);
+    if (!tabulated_) recordTabulation(cmd);
     // One dispatch per run of consecutive blocks to evaluate that share a shader variant: one per
     // variant when every surface is evaluated.
     auto evaluated = [&](const SurfaceBlocks& run) {
@@ -228,7 +236,7 @@ void ComputeEvaluator::evaluate() {
 
 std::vector<gpu::GpuVertex> ComputeEvaluator::readVertices() const {
     std::vector<gpu::GpuVertex> out(static_cast<size_t>(vertexCount()));
-    vertices_.download(0, std::as_writable_bytes(std::span(out)));
+    buffers_->vertices.download(0, std::as_writable_bytes(std::span(out)));
     return out;
 }
 

@@ -3,6 +3,8 @@
 #include "engine/patch_seams.h"
 #include "engine/vk/check.h"
 
+#include <algorithm>
+
 namespace mf {
 
 vk::UniquePipelineLayout createPipelineLayout(VkDevice device, std::span<const VkDescriptorSetLayout> sets,
@@ -87,7 +89,8 @@ bool mayDegenerate(const Surface<double>& s) {
 Result<std::unique_ptr<GpuModel>> GpuModel::create(Context& context, std::span<const Surface<double>> surfaces) {
     if (surfaces.empty()) return Error{"no surfaces to put on the GPU"};
     std::unique_ptr<GpuModel> m(new GpuModel(context));
-    std::vector<glm::vec4> controls, base;
+    std::vector<glm::vec4>& controls = m->controls_;
+    std::vector<glm::vec4>& base = m->base_;
     std::vector<double> knots;
     for (size_t i = 0; i < surfaces.size(); ++i) {
         const Surface<double>& s = surfaces[i];
@@ -155,7 +158,7 @@ Result<std::unique_ptr<GpuModel>> GpuModel::create(Context& context, std::span<c
 
 GpuModel::~GpuModel() = default;
 
-Status GpuModel::updateControlPoints(int surface, int first, std::span<const Vec4<double>> points) {
+Result<int> GpuModel::write(int surface, int first, std::span<const Vec4<double>> points) {
     if (surface < 0 || surface >= surfaceCount())
         return Error{"surface " + std::to_string(surface) + " does not exist"};
     const gpu::GpuSurface& s = surfaces_[static_cast<size_t>(surface)];
@@ -163,19 +166,67 @@ Status GpuModel::updateControlPoints(int surface, int first, std::span<const Vec
     if (first < 0 || first + count > static_cast<long>(s.rows) * s.cols)
         return Error{"control points " + std::to_string(first) + " to " + std::to_string(first + count - 1) +
                      " are outside the " + std::to_string(s.rows) + " x " + std::to_string(s.cols) + " net"};
-    std::vector<glm::vec4> values, base;
     for (size_t i = 0; i < points.size(); ++i) {
         const Vec4<double>& p = points[i];
         if (!(p.w > 0) || !std::isfinite(p.w) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
             return Error{"control point " + std::to_string(first + static_cast<long>(i)) +
                          " is not finite with a weight > 0"};
-        values.emplace_back(p);
-        base.emplace_back(glm::vec3(cartesian(p)), float(p.w));
     }
-    const VkDeviceSize offset = static_cast<VkDeviceSize>(s.controlOffset + first) * sizeof(glm::vec4);
-    controlBuffer_.upload(offset, std::as_bytes(std::span(values)));
-    baseBuffer_.upload(offset, std::as_bytes(std::span(base)));
+    const int begin = s.controlOffset + first;
+    for (size_t i = 0; i < points.size(); ++i) {
+        const Vec4<double>& p = points[i];
+        controls_[begin + i] = glm::vec4(p);
+        base_[begin + i] = glm::vec4(glm::vec3(cartesian(p)), float(p.w));
+    }
+    return begin;
+}
+
+Status GpuModel::updateControlPoints(int surface, int first, std::span<const Vec4<double>> points) {
+    const Result<int> begin = write(surface, first, points);
+    if (!begin) return begin.error();
+    const auto range = [&](const std::vector<glm::vec4>& v) {
+        return std::as_bytes(std::span(v).subspan(static_cast<size_t>(*begin), points.size()));
+    };
+    const VkDeviceSize offset = static_cast<VkDeviceSize>(*begin) * sizeof(glm::vec4);
+    controlBuffer_.upload(offset, range(controls_));
+    baseBuffer_.upload(offset, range(base_));
     return {};
+}
+
+Status GpuModel::stageControlPoints(int surface, int first, std::span<const Vec4<double>> points) {
+    const Result<int> begin = write(surface, first, points);
+    if (!begin) return begin.error();
+    if (points.empty()) return {};
+    // One range per surface, grown to cover every staged edit: uploads never overlap.
+    const int end = *begin + static_cast<int>(points.size());
+    const gpu::GpuSurface& s = surfaces_[static_cast<size_t>(surface)];
+    for (auto& [b, e] : staged_)
+        if (b >= s.controlOffset && b < s.controlOffset + s.rows * s.cols) {
+            b = std::min(b, *begin);
+            e = std::max(e, end);
+            return {};
+        }
+    staged_.push_back({*begin, end});
+    return {};
+}
+
+void GpuModel::recordStagedUploads(VkCommandBuffer cmd, VkPipelineStageFlags stages) {
+    if (staged_.empty()) return;
+    // Earlier frames' reads (the blend and the evaluators) before these writes: an execution dependency.
+    vkCmdPipelineBarrier(cmd,
+                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TESSELLATION_CONTROL_SHADER_BIT |
+                             VK_PIPELINE_STAGE_TESSELLATION_EVALUATION_SHADER_BIT,
+                         VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0, nullptr, 0, nullptr);
+    constexpr size_t kMaxUpdate = 65536 / sizeof(glm::vec4);  // vkCmdUpdateBuffer's limit, in points
+    for (const auto& [begin, end] : staged_)
+        for (int first = begin; first < end; first += static_cast<int>(kMaxUpdate)) {
+            const size_t count = std::min(kMaxUpdate, static_cast<size_t>(end - first));
+            const VkDeviceSize offset = static_cast<VkDeviceSize>(first) * sizeof(glm::vec4);
+            vkCmdUpdateBuffer(cmd, controlBuffer_.get(), offset, count * sizeof(glm::vec4), &controls_[first]);
+            vkCmdUpdateBuffer(cmd, baseBuffer_.get(), offset, count * sizeof(glm::vec4), &base_[first]);
+        }
+    staged_.clear();
+    recordUploadBarrier(cmd, stages);
 }
 
 void GpuModel::recordUploadBarrier(VkCommandBuffer cmd, VkPipelineStageFlags stages) {

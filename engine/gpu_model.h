@@ -5,13 +5,15 @@
 // evaluator binds as descriptor set 0:
 //   binding 0 GpuSurface[]   binding 1 vec4 control points[]   binding 2 float knots[]
 //   binding 3 GpuPatch[]     binding 4 GpuPatchSeams[]
-// An edit uploads only the changed range of control points.
+// An edit uploads only the changed range of control points, at once or recorded into the next
+// frame's command buffer (staged), which keeps frames in flight reading the values they started with.
 
 #include "core/nurbs/surface.h"
 #include "engine/buffer.h"
 #include "engine/gpu_types.h"
 
 #include <memory>
+#include <utility>
 #include <span>
 #include <vector>
 
@@ -31,9 +33,17 @@ public:
     static Result<std::unique_ptr<GpuModel>> create(Context& context, std::span<const Surface<double>> surfaces);
     ~GpuModel();
 
-    // Replaces control points [first, first + points.size()) (row-major) of one surface. With
-    // morph targets in use, the edit reaches the shaders at the next MorphBlender::record.
+    // Replaces control points [first, first + points.size()) (row-major) of one surface at once;
+    // no submitted work may still read them. With morph targets in use, the edit reaches the
+    // shaders at the next MorphBlender::record.
     Status updateControlPoints(int surface, int first, std::span<const Vec4<double>> points);
+    // The same, written by the GPU where the next recordStagedUploads records it: frames submitted
+    // before keep reading the old values, so an edit waits for nothing.
+    Status stageControlPoints(int surface, int first, std::span<const Vec4<double>> points);
+    bool hasStagedUploads() const { return !staged_.empty(); }
+    // Records the staged control points' upload (vkCmdUpdateBuffer, outside a render pass) after
+    // every earlier read of them, and before this command buffer's shader reads at `stages`.
+    void recordStagedUploads(VkCommandBuffer cmd, VkPipelineStageFlags stages);
 
     // Every surface's control points in surface order, row-major: as Cartesian (x, y, z, w), the
     // base that morphs blend from, and as homogeneous (w x, w y, w z, w), what shaders evaluate.
@@ -57,8 +67,12 @@ public:
 
 private:
     explicit GpuModel(Context& context) : context_(context) {}
+    // Checks the points and writes them into controls_ and base_; returns their first index there.
+    Result<int> write(int surface, int first, std::span<const Vec4<double>> points);
 
     Context& context_;
+    std::vector<glm::vec4> controls_, base_;  // what the buffers below hold, once uploads are done
+    std::vector<std::pair<int, int>> staged_;  // [begin, end) of control points to upload, one per surface
     std::vector<gpu::GpuSurface> surfaces_;
     std::vector<gpu::GpuPatch> patches_;
     std::vector<gpu::GpuPatchSeams> seams_;

@@ -2,6 +2,7 @@
 
 #include "engine/vk/check.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -32,7 +33,7 @@ std::vector<uint32_t> blockTargetMasks(std::span<const glm::vec4> packed, size_t
 }  // namespace
 
 Result<std::unique_ptr<MorphBlender>> MorphBlender::create(Context& context, GpuModel& model,
-                                                           std::span<const DeltaNet> deltas) {
+                                                           std::span<const DeltaNet> deltas, int frameSlots) {
     if (deltas.empty()) return Error{"no morph targets"};
     const size_t count = static_cast<size_t>(model.controlPointCount());
     std::vector<glm::vec4> packed;
@@ -56,16 +57,18 @@ Result<std::unique_ptr<MorphBlender>> MorphBlender::create(Context& context, Gpu
     const std::vector<uint32_t> masks = blockTargetMasks(packed, count, deltas.size());
     b->masks_ = Buffer(context, masks.size() * sizeof(uint32_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::GpuOnly);
     b->masks_.upload(0, std::as_bytes(std::span(masks)));
-    b->weights_ = Buffer(context, deltas.size() * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Upload);
-    const std::vector<double> zeros(deltas.size(), 0.0);
-    if (Status s = b->setWeights(zeros); !s) return s.error();
-
     b->setLayout_ = createStorageSetLayout(device, 5, VK_SHADER_STAGE_COMPUTE_BIT);
     const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 5};
-    b->set_ = allocateDescriptorSet(device, b->setLayout_.get(), std::span(&poolSize, 1));
-    const Buffer* buffers[5] = {&model.baseControlPoints(), &b->deltas_, &b->weights_, &model.controlPoints(),
-                                &b->masks_};
-    writeStorageSet(device, b->set_.set, buffers);
+    const std::vector<double> zeros(deltas.size(), 0.0);
+    for (int slot = 0; slot < std::max(frameSlots, 1); ++slot) {
+        Slot& s = b->slots_.emplace_back();
+        s.weights = Buffer(context, deltas.size() * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Upload);
+        s.set = allocateDescriptorSet(device, b->setLayout_.get(), std::span(&poolSize, 1));
+        const Buffer* buffers[5] = {&model.baseControlPoints(), &b->deltas_, &s.weights, &model.controlPoints(),
+                                    &b->masks_};
+        writeStorageSet(device, s.set.set, buffers);
+        if (Status st = b->setWeights(zeros, slot); !st) return st.error();
+    }
 
     const VkDescriptorSetLayout layout = b->setLayout_.get();
     const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(PushConstants)};
@@ -85,7 +88,7 @@ Result<std::unique_ptr<MorphBlender>> MorphBlender::create(Context& context, Gpu
     return b;
 }
 
-Status MorphBlender::setWeights(std::span<const double> weights) {
+Status MorphBlender::setWeights(std::span<const double> weights, int slot) {
     if (weights.size() != static_cast<size_t>(targets_))
         return Error{std::to_string(weights.size()) + " weights for " + std::to_string(targets_) + " morph targets"};
     std::vector<float> values;
@@ -93,14 +96,15 @@ Status MorphBlender::setWeights(std::span<const double> weights) {
         if (!std::isfinite(weights[k])) return Error{"morph weight " + std::to_string(k) + " is not finite"};
         values.push_back(static_cast<float>(weights[k]));
     }
-    weights_.upload(0, std::as_bytes(std::span(values)));
+    slots_[static_cast<size_t>(slot)].weights.upload(0, std::as_bytes(std::span(values)));
     return {};
 }
 
-void MorphBlender::record(VkCommandBuffer cmd) const {
+void MorphBlender::record(VkCommandBuffer cmd, int slot) const {
     GpuModel::recordUploadBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 1, &set_.set, 0, nullptr);
+    const VkDescriptorSet set = slots_[static_cast<size_t>(slot)].set.set;
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 1, &set, 0, nullptr);
     const PushConstants push{model_.controlPointCount(), targets_};
     vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
     vkCmdDispatch(cmd, (static_cast<uint32_t>(push.count) + kGroupSize - 1) / kGroupSize, 1, 1);

@@ -3,7 +3,9 @@
 // GpuModel's control points, blended with per-frame weights into the control points the
 // evaluators read (shaders/morph_blend.comp; the formula of core/model/morph.h). Blending runs
 // before evaluation in the same command buffer; edits of the base (GpuModel::updateControlPoints)
-// take effect at the next blend.
+// take effect at the next blend. The weights live in one host-visible buffer per frame slot (one
+// per frame in flight), so a frame's weights are written while the previous frame's blend may
+// still read its own.
 
 #include "core/model/morph.h"
 #include "engine/gpu_model.h"
@@ -14,13 +16,13 @@ class MorphBlender {
 public:
     // Each delta net holds model.controlPointCount() (dx, dy, dz, dw), in the model's order.
     static Result<std::unique_ptr<MorphBlender>> create(Context& context, GpuModel& model,
-                                                        std::span<const DeltaNet> deltas);
+                                                        std::span<const DeltaNet> deltas, int frameSlots = 1);
 
-    // One weight per target; the caller makes sure no submitted blend still reads them.
-    Status setWeights(std::span<const double> weights);
-    // Records the blend, with barriers: uploads before it, and its output visible to the
-    // evaluators' shader reads after it.
-    void record(VkCommandBuffer cmd) const;
+    // One weight per target, for slot `slot`, whose previous blend the GPU has finished.
+    Status setWeights(std::span<const double> weights, int slot = 0);
+    // Records the blend with slot `slot`'s weights, with barriers: uploads before it, and its
+    // output visible to the evaluators' shader reads after it.
+    void record(VkCommandBuffer cmd, int slot = 0) const;
     int targetCount() const { return targets_; }
 
 private:
@@ -28,11 +30,15 @@ private:
 
     Context& context_;
     GpuModel& model_;
+    struct Slot {
+        Buffer weights;
+        OwnedDescriptorSet set;
+    };
     int targets_ = 0;
-    Buffer deltas_, weights_;
+    Buffer deltas_;
     Buffer masks_;  // which targets move each workgroup's block of points
     vk::UniqueDescriptorSetLayout setLayout_;
-    OwnedDescriptorSet set_;
+    std::vector<Slot> slots_;
     vk::UniquePipelineLayout pipelineLayout_;
     vk::UniquePipeline pipeline_;
 };

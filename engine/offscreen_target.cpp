@@ -23,8 +23,9 @@ Result<std::unique_ptr<OffscreenTarget>> OffscreenTarget::create(Context& contex
     t->colour_ = Image(context, t->extent_, kColourFormat,
                        msaa ? VkImageUsageFlags(VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT) : readable, t->samples_,
                        VK_IMAGE_ASPECT_COLOR_BIT);
-    t->depth_ = Image(context, t->extent_, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, t->samples_,
-                      VK_IMAGE_ASPECT_DEPTH_BIT);
+    t->depth_ = Image(context, t->extent_, kDepthFormat,
+                      VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | (msaa ? 0 : VK_IMAGE_USAGE_TRANSFER_SRC_BIT),
+                      t->samples_, VK_IMAGE_ASPECT_DEPTH_BIT);
     if (msaa)
         t->resolve_ =
             Image(context, t->extent_, kColourFormat, readable, VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
@@ -40,7 +41,7 @@ Result<std::unique_ptr<OffscreenTarget>> OffscreenTarget::create(Context& contex
     attachments[0].finalLayout = msaa ? VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL : VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
     attachments[1] = attachments[0];
     attachments[1].format = kDepthFormat;
-    attachments[1].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    attachments[1].storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
     attachments[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
     attachments[2] = attachments[0];
     attachments[2].samples = VK_SAMPLE_COUNT_1_BIT;
@@ -70,12 +71,13 @@ Result<std::unique_ptr<OffscreenTarget>> OffscreenTarget::create(Context& contex
     dependencies[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT |
                                     VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
                                     VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT;
-    // This frame's colour writes (and resolve) before the copy to the readback buffer.
+    // This frame's colour writes (and resolve) and depth writes before copies to readback buffers.
     dependencies[1].srcSubpass = 0;
     dependencies[1].dstSubpass = VK_SUBPASS_EXTERNAL;
-    dependencies[1].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+    dependencies[1].srcStageMask =
+        VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
     dependencies[1].dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
-    dependencies[1].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+    dependencies[1].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
     dependencies[1].dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
 
     VkRenderPassCreateInfo passInfo{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
@@ -112,6 +114,10 @@ void OffscreenTarget::begin(VkCommandBuffer cmd, const float (&clear)[4]) const 
 
 void OffscreenTarget::endAndCopy(VkCommandBuffer cmd) const {
     vkCmdEndRenderPass(cmd);
+    recordCopy(cmd);
+}
+
+void OffscreenTarget::recordCopy(VkCommandBuffer cmd) const {
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {extent_.width, extent_.height, 1};

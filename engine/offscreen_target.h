@@ -1,7 +1,8 @@
 #pragma once
 // A render target without a window, for headless rendering and tests: an sRGB colour attachment
-// (multisampled when samples > 1, then resolved), a depth attachment, the render pass and the
-// framebuffer, and a readback of the final image as 8-bit RGBA (sRGB-encoded, rows top down).
+// (multisampled when samples > 1, then resolved), a depth attachment (kept for a readback with one
+// sample per pixel, as the window's is for picking), the render pass and the framebuffer, and a
+// readback of the final image as 8-bit RGBA (sRGB-encoded, rows top down).
 
 #include "engine/buffer.h"
 #include "engine/image.h"
@@ -28,6 +29,10 @@ public:
     void begin(VkCommandBuffer cmd, const float (&clear)[4]) const;
     // Ends the render pass and copies the final image to the readback buffer.
     void endAndCopy(VkCommandBuffer cmd) const;
+    // After the render pass: the final image to the readback buffer.
+    void recordCopy(VkCommandBuffer cmd) const;
+    // The depth image when it is kept after the pass (one sample per pixel), else VK_NULL_HANDLE.
+    VkImage depthImage() const { return samples_ == VK_SAMPLE_COUNT_1_BIT ? depth_.image() : VK_NULL_HANDLE; }
     // After the submission that ran endAndCopy has finished: the pixels.
     std::vector<uint8_t> pixels() const;
 

@@ -192,7 +192,7 @@ Status Editor::setComputeGrid(int grid) {
     vkDeviceWaitIdle(context_->device());
     meshRenderer_.reset();
     if (evaluator_) {
-        if (Status s = evaluator_->setGrid(grid); !s) return s;
+        if (auto planned = evaluator_->setGrid(grid); !planned) return planned.error();
     } else {
         auto evaluator = ComputeEvaluator::create(*context_, *gpuModel_, grid);
         if (!evaluator) return evaluator.error();
