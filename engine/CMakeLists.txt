@@ -1,4 +1,4 @@
-# engine: Vulkan. Device and resources, GPU evaluators, (next) renderer and picking.
+# engine: Vulkan. Device and resources, GPU evaluators, renderers, and the scene every front end draws through.
 add_library(mimicface_engine STATIC
   buffer.cpp
   camera.cpp
@@ -6,11 +6,11 @@ add_library(mimicface_engine STATIC
   compute_grid.cpp
   context.cpp
   device_selection.cpp
+  face_surfaces.cpp
+  frame_pacer.cpp
   frame_uniforms.cpp
   gpu_model.cpp
   patch_seams.cpp
-  headless_render.cpp
-  headless_player.cpp
   image.cpp
   line_renderer.cpp
   mesh_renderer.cpp
@@ -18,6 +18,8 @@ add_library(mimicface_engine STATIC
   memory.cpp
   morph_blender.cpp
   offscreen_target.cpp
+  render_target.cpp
+  scene.cpp
   surface_renderer.cpp
   swapchain.cpp
   vk/check.cpp

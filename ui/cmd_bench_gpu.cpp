@@ -2,10 +2,7 @@
 
 #include "core/io/zsm.h"
 #include "core/nurbs/grid_eval.h"
-#include "engine/compute_evaluator.h"
-#include "engine/headless_render.h"
-#include "engine/mesh_renderer.h"
-#include "engine/vk/check.h"
+#include "engine/scene.h"
 #include "ui/bench_support.h"
 #include "ui/cli/args.h"
 #include "ui/commands.h"
@@ -38,82 +35,51 @@ bool isDefault(const RenderFigure& f, int defaultGrid) {
     return f.path == "compute" && f.level == defaultGrid && f.samples == kEditorSamples;
 }
 
-Camera benchCamera(std::span<const Surface<double>> surfaces, glm::vec3& centre) {
-    glm::vec3 lo, hi;
-    controlBox(surfaces, lo, hi);
-    centre = (lo + hi) * 0.5f;
-    return frameBox(lo, hi, View::ThreeQuarter, 1280.0f / 720.0f);
+// A scene of the surfaces at 1280 x 720 and its three-quarter view.
+struct BenchScene {
+    std::unique_ptr<Scene> scene;
+    SceneView view;
+};
+
+Result<BenchScene> benchScene(Context& context, std::span<const Surface<double>> surfaces, int samples) {
+    auto scene = Scene::createOffscreen(context, 1280, 720, samples);
+    if (!scene) return scene.error();
+    if (Status s = (*scene)->setSurfaces(surfaces); !s) return s.error();
+    BenchScene b{std::move(*scene), {}};
+    b.view.camera = b.scene->framing(View::ThreeQuarter);
+    return b;
 }
 
-FrameSettings benchFrameSettings(const OffscreenTarget& target, std::span<const Surface<double>> surfaces) {
-    FrameSettings frame;
-    glm::vec3 centre;
-    frame.camera = benchCamera(surfaces, centre);
-    frame.viewport = target.extent();
-    return frame;
-}
-
-// Median frame time (record, submit, wait) of frames at 1280 x 720, and the
-// pipeline-statistics counts of one frame. beforePass records what runs before the render pass
-// (the compute path's evaluation), draw the draws inside it.
-RenderFigure timeFrames(Context& context, const OffscreenTarget& target, const std::string& path, int level,
-                        const std::function<void(VkCommandBuffer)>& beforePass,
-                        const std::function<void(VkCommandBuffer)>& draw) {
-    VkQueryPoolCreateInfo queryInfo{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
-    queryInfo.queryType = VK_QUERY_TYPE_PIPELINE_STATISTICS;
-    queryInfo.queryCount = 1;
-    queryInfo.pipelineStatistics = VK_QUERY_PIPELINE_STATISTIC_CLIPPING_INVOCATIONS_BIT |
-                                   VK_QUERY_PIPELINE_STATISTIC_TESSELLATION_EVALUATION_SHADER_INVOCATIONS_BIT;
-    VkQueryPool pool = VK_NULL_HANDLE;
-    vk::check(vkCreateQueryPool(context.device(), &queryInfo, nullptr, &pool), "vkCreateQueryPool");
-    const vk::UniqueQueryPool ownedPool(context.device(), pool);
-    const float clear[4] = {0, 0, 0, 1};
+// Median frame time (record, submit, wait) of frames of `view`, and the pipeline-statistics
+// counts of one frame. evaluate: every surface evaluated again first (an edit or a morph changed
+// the control points).
+RenderFigure timeFrames(BenchScene& b, const SceneView& view, const std::string& path, int level, bool evaluate) {
     const Timing t = measure([&] {
-        context.runOnce([&](VkCommandBuffer cmd) {
-            vkCmdResetQueryPool(cmd, pool, 0, 1);
-            if (beforePass) beforePass(cmd);
-            target.begin(cmd, clear);
-            vkCmdBeginQuery(cmd, pool, 0, 0);
-            draw(cmd);
-            vkCmdEndQuery(cmd, pool, 0);
-            vkCmdEndRenderPass(cmd);
-        });
+        if (evaluate) b.scene->reevaluateAll();
+        (void)b.scene->renderFrame(view);
+        b.scene->finish();
     }, 1.0);
-    uint64_t counts[2] = {0, 0};  // results come in ascending bit order: clipping, then evaluations
-    vk::check(vkGetQueryPoolResults(context.device(), pool, 0, 1, sizeof counts, counts, sizeof counts,
-                                    VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
-              "vkGetQueryPoolResults");
-    return {path, level, static_cast<int>(target.samples()), t.medianSeconds * 1e3, counts[0], counts[1]};
+    const FrameStatistics& counts = b.scene->statistics();
+    const uint64_t triangles = view.drawSurfaces ? counts.triangles : 0;
+    const uint64_t evaluations = view.drawSurfaces ? counts.tessellationEvaluations : 0;
+    return {path, level, static_cast<int>(b.scene->samples()), t.medianSeconds * 1e3, triangles, evaluations};
 }
 
-RenderFigure benchTessellation(Context& context, const GpuModel& model, std::span<const Surface<double>> surfaces,
-                               int level, int samples) {
-    auto target = OffscreenTarget::create(context, 1280, 720, samples);
-    if (!target) throw vk::VulkanError("creating the target", VK_ERROR_INITIALIZATION_FAILED);
-    auto renderer = SurfaceRenderer::create(context, model, (*target)->renderPass(), (*target)->samples());
-    if (!renderer) throw vk::VulkanError("creating the renderer", VK_ERROR_INITIALIZATION_FAILED);
-    FrameSettings frame = benchFrameSettings(**target, surfaces);
-    frame.tessellation.fixedLevel = level;
-    (*renderer)->update(frame);
-    return timeFrames(context, **target, "tessellation", level, {}, [&](VkCommandBuffer cmd) { (*renderer)->record(cmd); });
+RenderFigure benchTessellation(BenchScene& b, int level) {
+    SceneView view = b.view;
+    view.path = SurfacePath::Tessellation;
+    view.tessellation.fixedLevel = level;
+    return timeFrames(b, view, "tessellation", level, false);
 }
 
 // The compute path at `grid` x `grid` vertices per surface: frames that only draw (the camera
 // moved) and frames that evaluate first (an edit or a morph changed the control points).
-std::vector<RenderFigure> benchCompute(Context& context, const GpuModel& model,
-                                       std::span<const Surface<double>> surfaces, int grid, int samples) {
-    auto target = OffscreenTarget::create(context, 1280, 720, samples);
-    if (!target) throw vk::VulkanError("creating the target", VK_ERROR_INITIALIZATION_FAILED);
-    auto evaluator = ComputeEvaluator::create(context, model, grid);
-    if (!evaluator) throw vk::VulkanError("creating the evaluator", VK_ERROR_INITIALIZATION_FAILED);
-    (*evaluator)->evaluate();
-    auto renderer = MeshRenderer::create(context, **evaluator, (*target)->renderPass(), (*target)->samples());
-    if (!renderer) throw vk::VulkanError("creating the mesh renderer", VK_ERROR_INITIALIZATION_FAILED);
-    (*renderer)->update(benchFrameSettings(**target, surfaces));
-    auto draw = [&](VkCommandBuffer cmd) { (*renderer)->record(cmd); };
-    auto evaluate = [&](VkCommandBuffer cmd) { (*evaluator)->record(cmd); };
-    return {timeFrames(context, **target, "compute", grid, {}, draw),
-            timeFrames(context, **target, "compute+evaluate", grid, evaluate, draw)};
+Result<std::vector<RenderFigure>> benchCompute(BenchScene& b, int grid) {
+    if (Status s = b.scene->setComputeGrid(grid); !s) return s.error();
+    SceneView view = b.view;
+    view.path = SurfacePath::Compute;
+    return std::vector<RenderFigure>{timeFrames(b, view, "compute", grid, false),
+                                     timeFrames(b, view, "compute+evaluate", grid, true)};
 }
 
 }  // namespace
@@ -156,20 +122,32 @@ int benchGpu(CommandArgs args) {
         return 1;
     }
     Context& c = **context;
-    auto model = GpuModel::create(c, surfaces);
-    if (!model) {
-        std::fprintf(stderr, "mimicface bench gpu: %s\n", model.error().message.c_str());
+    auto editorScene = benchScene(c, surfaces, kEditorSamples);
+    if (!editorScene) {
+        std::fprintf(stderr, "mimicface bench gpu: %s\n", editorScene.error().message.c_str());
         return 1;
     }
+    auto renderScene = benchScene(c, surfaces, kRenderSamples);
+    if (!renderScene) {
+        std::fprintf(stderr, "mimicface bench gpu: %s\n", renderScene.error().message.c_str());
+        return 1;
+    }
+    Scene& scene = *editorScene->scene;
 
     // Compute against CPU on the same points (the compute grid's).
-    auto compute = ComputeEvaluator::create(c, **model, kGrid);
-    const double points = (*compute)->vertexCount();
-    const Timing gpuTime = measure([&] { (*compute)->evaluate(); });
+    if (Status s = scene.setComputeGrid(kGrid); !s) {
+        std::fprintf(stderr, "mimicface bench gpu: %s\n", s.message().c_str());
+        return 1;
+    }
+    const double points = scene.computeVertexCount();
+    const Timing gpuTime = measure([&] {
+        scene.reevaluateAll();
+        (void)scene.evaluate();
+    });
     std::vector<SurfaceGridEvaluator<float>> cpu;
     size_t largest = 0;
     for (size_t k = 0; k < surfaces.size(); ++k) {
-        const SurfaceGrid& g = (*compute)->grid().surfaces[k];
+        const SurfaceGrid& g = scene.evaluator()->grid().surfaces[k];
         const std::vector<float> u(g.u.begin(), g.u.end()), v(g.v.begin(), g.v.end());
         cpu.push_back(*SurfaceGridEvaluator<float>::create(castSurface<float>(surfaces[k]), u, v));
         largest = std::max(largest, u.size() * v.size());
@@ -180,38 +158,46 @@ int benchGpu(CommandArgs args) {
     });
 
     // Edit to result: one control point moved, uploaded, and the editing grid re-evaluated.
-    auto editCompute = ComputeEvaluator::create(c, **model, kEditGrid);
+    (void)scene.setComputeGrid(kEditGrid);
     std::vector<Vec4<double>> edited = {surfaces[0].controlPoints[surfaces[0].controlPoints.size() / 2]};
     const Timing editTime = measure([&] {
         edited[0].z += 1e-3 * edited[0].w;
-        (void)(*model)->updateControlPoints(0, static_cast<int>(surfaces[0].controlPoints.size() / 2), edited);
-        (*editCompute)->evaluate();
+        (void)scene.updateControlPoints(0, static_cast<int>(surfaces[0].controlPoints.size() / 2), edited);
+        scene.reevaluateAll();
+        (void)scene.evaluate();
     });
 
     std::vector<RenderFigure> frames;
-    auto add = [&](std::vector<RenderFigure> figures) {
-        for (RenderFigure& f : figures) frames.push_back(std::move(f));
+    Status status;
+    auto add = [&](Result<std::vector<RenderFigure>> figures) {
+        if (!figures) status = figures.error();
+        if (figures)
+            for (RenderFigure& f : *figures) frames.push_back(std::move(f));
     };
-    for (int samples : {kEditorSamples, kRenderSamples}) {  // the floor: a frame that clears (and resolves)
-        auto target = OffscreenTarget::create(c, 1280, 720, samples);
-        if (target) frames.push_back(timeFrames(c, **target, "empty", 0, {}, [](VkCommandBuffer) {}));
+    for (BenchScene* b : {&*editorScene, &*renderScene}) {  // the floor: a frame that clears (and resolves)
+        SceneView empty = b->view;
+        empty.drawSurfaces = false;
+        frames.push_back(timeFrames(*b, empty, "empty", 0, false));
     }
-    for (int level : {4, 8, 16, 32, 0}) frames.push_back(benchTessellation(c, **model, surfaces, level, kEditorSamples));
-    glm::vec3 centre;
-    const float pixels = pixelsPerUnit(benchCamera(surfaces, centre), centre, 720.0f);
-    const int defaultGrid = adaptiveComputeGrid(ladderSpacings(surfaces, (*model)->patches(), (*model)->seams()), pixels,
-                                                kDefaultComputeEdgePixels);
+    for (int level : {4, 8, 16, 32, 0}) frames.push_back(benchTessellation(*editorScene, level));
+    const auto [lo, hi] = controlPointBounds(std::span<const Surface<double>>(surfaces));
+    const float pixels = pixelsPerUnit(editorScene->view.camera, glm::vec3((lo + hi) * 0.5), 720.0f);
+    const int defaultGrid = renderScene->scene->adaptiveComputeGrid(pixels, kDefaultComputeEdgePixels);
     std::vector<int> grids = {17, 25, 33, 65};
     if (std::find(grids.begin(), grids.end(), defaultGrid) == grids.end()) grids.push_back(defaultGrid);
     std::sort(grids.begin(), grids.end());
-    for (int grid : grids) add(benchCompute(c, **model, surfaces, grid, kEditorSamples));
-    add(benchCompute(c, **model, surfaces, defaultGrid, kRenderSamples));
+    for (int grid : grids) add(benchCompute(*editorScene, grid));
+    add(benchCompute(*renderScene, defaultGrid));
+    if (!status) {
+        std::fprintf(stderr, "mimicface bench gpu: %s\n", status.message().c_str());
+        return 1;
+    }
 
     if (json) {
         JsonWriter out;
         out.beginObject().key("benchmark").value("gpu").key("device").value(c.deviceName());
         out.key("model").value(modelName).key("surfaces").value(static_cast<int>(surfaces.size()));
-        out.key("patches").value((*model)->patchCount()).key("grid").value(kGrid);
+        out.key("patches").value(scene.patchCount()).key("grid").value(kGrid);
         out.key("compute_pts_per_s").value(points / gpuTime.medianSeconds);
         out.key("cpu_grid_pts_per_s").value(points / cpuTime.medianSeconds);
         out.key("default_grid").value(defaultGrid).key("default_sample_pixels").value(kDefaultComputeEdgePixels);
@@ -234,7 +220,7 @@ int benchGpu(CommandArgs args) {
         return 0;
     }
     std::printf("bench gpu on %s, model %s (%zu surfaces, %d patches)\n", c.deviceName().c_str(), modelName.c_str(),
-                surfaces.size(), (*model)->patchCount());
+                surfaces.size(), scene.patchCount());
     std::printf("  compute evaluation  %7.1f M points/s (positions + normals, %d x %d per surface)\n",
                 points / gpuTime.medianSeconds / 1e6, kGrid, kGrid);
     std::printf("  CPU grid evaluator  %7.1f M points/s (float, one thread, same points)\n",

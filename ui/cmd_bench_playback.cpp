@@ -8,7 +8,7 @@
 #include "core/anim/livelink_csv.h"
 #include "core/io/zsm.h"
 #include "core/model/expression_pose.h"
-#include "engine/headless_player.h"
+#include "engine/scene.h"
 #include "ui/bench_support.h"
 #include "ui/cli/args.h"
 #include "ui/cli/json.h"
@@ -25,6 +25,35 @@ using Clock = std::chrono::steady_clock;
 
 std::filesystem::path assetsDir() {
     return std::filesystem::path(MIMICFACE_GENERIC_FACE_ZSM).parent_path();
+}
+
+// A scene of the face at 1280 x 720 with these morph targets, and the view the editor draws by
+// default: the compute path at its adaptive grid for the front view (samples about
+// kDefaultComputeEdgePixels apart).
+struct PlaybackScene {
+    std::unique_ptr<Scene> scene;
+    SceneView view;
+};
+
+Result<PlaybackScene> playbackScene(Context& context, std::span<const Surface<double>> surfaces,
+                                    std::span<const DeltaNet> deltas, int samples) {
+    auto scene = Scene::createOffscreen(context, 1280, 720, samples);
+    if (!scene) return scene.error();
+    if (Status s = (*scene)->setSurfaces(surfaces); !s) return s.error();
+    if (Status s = (*scene)->setMorphTargets(deltas); !s) return s.error();
+    PlaybackScene p{std::move(*scene), {}};
+    p.view.camera = p.scene->framing(View::Front);
+    const auto [lo, hi] = controlPointBounds(surfaces);
+    const float pixels = pixelsPerUnit(p.view.camera, glm::vec3((lo + hi) * 0.5), 720.0f);
+    if (Status s = p.scene->setComputeGrid(p.scene->adaptiveComputeGrid(pixels, kDefaultComputeEdgePixels)); !s)
+        return s.error();
+    return p;
+}
+
+// One frame drawn and waited for (no readback, as a window presents).
+void drawFrame(PlaybackScene& p) {
+    (void)p.scene->renderFrame(p.view);
+    p.scene->finish();
 }
 
 int fail(const std::string& message) {
@@ -70,17 +99,12 @@ int benchPlayback(CommandArgs args) {
     if (!context) return fail(context.error().message);
     Context& c = **context;
     const std::vector<Surface<double>> surfaces = surfacesOf(*model);
-    PlayerSettings settings;  // 1280 x 720, the compute path at the editor's adaptive grid
-    settings.computeEdgePixels = float(kDefaultComputeEdgePixels);
-    settings.samples = 1;  // as the editor's window
-    PlayerSettings msaaSettings = settings;
-    msaaSettings.samples = 4;
     const std::vector<DeltaNet> deltas = concatenatedDeltas(*set);
-    auto player = HeadlessPlayer::create(c, surfaces, deltas, settings);
+    auto player = playbackScene(c, surfaces, deltas, 1);  // one sample per pixel, as the editor's window
     if (!player) return fail(player.error().message);
-    auto still = HeadlessPlayer::create(c, surfaces, {}, settings);
+    auto still = playbackScene(c, surfaces, {}, 1);
     if (!still) return fail(still.error().message);
-    auto msaaPlayer = HeadlessPlayer::create(c, surfaces, deltas, msaaSettings);
+    auto msaaPlayer = playbackScene(c, surfaces, deltas, 4);
     if (!msaaPlayer) return fail(msaaPlayer.error().message);
 
     // CPU per frame: the timeline for every unit, then the weights into the blender's buffer.
@@ -98,27 +122,40 @@ int benchPlayback(CommandArgs args) {
     const Timing evaluateUpload = measure([&] {
         for (int k = 0; k < kBatch; ++k) {
             (void)binding.evaluate(timeline, nextTime(), EndMode::Loop, weights);
-            (void)(*player)->setWeights(weights);
+            (void)player->scene->setWeights(weights);
         }
     });
-    // GPU frames: playing the capture (without and with MSAA), and the neutral face with no morph targets.
+    // GPU frames: playing the capture (without and with MSAA), and the neutral face with no morph
+    // targets, evaluated and drawn (a playback frame without the blend).
     Status status;
-    const auto play = [&](HeadlessPlayer& p) {
+    const auto play = [&](PlaybackScene& p) {
         return measure(
             [&] {
                 if (status) status = binding.evaluate(timeline, nextTime(), EndMode::Loop, weights);
-                if (status) status = p.setWeights(weights);
-                if (status) (void)p.render(false);
+                if (status) status = p.scene->setWeights(weights);
+                if (status) drawFrame(p);
             },
             2.0);
     };
-    const Timing frame = play(**player), msaaFrame = play(**msaaPlayer);
+    const Timing frame = play(*player), msaaFrame = play(*msaaPlayer);
     if (!status) return fail(status.message());
-    const Timing neutral = measure([&] { (void)(*still)->render(false); }, 2.0);
-    // The blend's worst case: every unit at a non-zero weight in every frame (a capture moves a few at a time).
-    const std::vector<double> allHalf(set->units.size(), 0.5);
-    if (Status s = (*player)->setWeights(allHalf); !s) return fail(s.message());
-    const Timing allUnits = measure([&] { (void)(*player)->render(false); }, 2.0);
+    const Timing neutral = measure(
+        [&] {
+            still->scene->reevaluateAll();
+            drawFrame(*still);
+        },
+        2.0);
+    // The blend's worst case: every unit at a non-zero weight, changing in every frame (a capture
+    // moves a few at a time).
+    const std::vector<double> allHalf(set->units.size(), 0.5), allNearHalf(set->units.size(), 0.55);
+    bool half = false;
+    const Timing allUnits = measure(
+        [&] {
+            half = !half;
+            (void)player->scene->setWeights(half ? allHalf : allNearHalf);
+            drawFrame(*player);
+        },
+        2.0);
 
     const double timelineMs = evaluateUpload.medianSeconds * 1e3 / kBatch;
     const double evaluateMs = evaluate.medianSeconds * 1e3 / kBatch;
@@ -131,8 +168,8 @@ int benchPlayback(CommandArgs args) {
         out.key("model").value(modelPath).key("capture").value(capturePath);
         out.key("units").value(static_cast<int>(set->units.size())).key("tracks").value(timeline.trackCount());
         out.key("animated_tracks").value(active).key("capture_frames").value(capture->frames);
-        out.key("width").value(settings.width).key("height").value(settings.height).key("path").value("compute");
-        out.key("grid").value((*player)->computeGrid()).key("samples").value(settings.samples);
+        out.key("width").value(1280).key("height").value(720).key("path").value("compute");
+        out.key("grid").value(player->scene->computeGrid()).key("samples").value(1);
         out.key("playback_fps").value(1.0 / frame.medianSeconds).key("frame_ms").value(frameMs);
         out.key("frame_best_ms").value(frame.bestSeconds * 1e3).key("neutral_frame_ms").value(neutralMs);
         out.key("msaa4_playback_fps").value(1.0 / msaaFrame.medianSeconds);
@@ -147,8 +184,8 @@ int benchPlayback(CommandArgs args) {
     std::printf("bench playback on %s: %zu units, capture %s (%d frames, %d animated tracks)\n", c.deviceName().c_str(),
                 set->units.size(), capturePath.c_str(), capture->frames, active);
     std::printf("  playback            %7.1f fps (%.2f ms per frame, best %.2f; 1280x720, compute %d x %d, 1 sample)\n",
-                1.0 / frame.medianSeconds, frameMs, frame.bestSeconds * 1e3, (*player)->computeGrid(),
-                (*player)->computeGrid());
+                1.0 / frame.medianSeconds, frameMs, frame.bestSeconds * 1e3, player->scene->computeGrid(),
+                player->scene->computeGrid());
     std::printf("  with MSAA 4x        %7.1f fps (%.2f ms per frame)\n", 1.0 / msaaFrame.medianSeconds,
                 msaaFrame.medianSeconds * 1e3);
     std::printf("  neutral, no morphs  %7.1f fps (%.2f ms per frame)\n", 1.0 / neutral.medianSeconds, neutralMs);

@@ -1,12 +1,12 @@
 // mimicface play: a Live Link Face capture rendered headless to PNG frames (and a video with
-// ffmpeg), the expression units blended on the GPU (engine/headless_player.h).
+// ffmpeg), the expression units blended on the GPU as the scene's morph targets (engine/scene.h).
 
 #include "core/io/expression_file.h"
 #include "core/anim/livelink_csv.h"
 #include "core/io/png_writer.h"
 #include "core/io/zsm.h"
 #include "core/model/expression_pose.h"
-#include "engine/headless_player.h"
+#include "engine/scene.h"
 #include "ui/cli/args.h"
 #include "ui/commands.h"
 
@@ -54,6 +54,13 @@ std::string shellQuote(const std::string& s) {
     return out + "'";
 }
 
+// What the options ask for: the frames' size, camera and tessellation.
+struct PlayerSettings {
+    int width = 1280, height = 720;
+    View view = View::Front;
+    Tessellation tessellation{0, 16.0f, 64};  // adaptive, 16 px edges
+};
+
 int fail(const std::string& message) {
     std::fprintf(stderr, "mimicface play: %s\n", message.c_str());
     return 1;
@@ -85,7 +92,6 @@ int runPlay(CommandArgs args) {
     if (auto exit = parser.parse(args)) return *exit;
 
     PlayerSettings settings;
-    settings.computeGrid = 0;  // offline frames: the tessellation path, exact to the pixel at any size
     double fps = 0, start = 0, end = -1;
     try {
         if (outDir.empty()) throw UsageError("--out DIR is required");
@@ -135,8 +141,16 @@ int runPlay(CommandArgs args) {
     if (!context) return fail(context.error().message);
     std::printf("device: %s\n", (*context)->deviceName().c_str());
     const std::vector<Surface<double>> surfaces = surfacesOf(*model);
-    auto player = HeadlessPlayer::create(**context, surfaces, concatenatedDeltas(*set), settings);
-    if (!player) return fail(player.error().message);
+    auto scene = Scene::createOffscreen(**context, settings.width, settings.height, 4);
+    if (!scene) return fail(scene.error().message);
+    if (Status s = (*scene)->setSurfaces(surfaces); !s) return fail(s.message());
+    if (Status s = (*scene)->setMorphTargets(concatenatedDeltas(*set)); !s) return fail(s.message());
+    SceneView shown;  // the camera frames the neutral face once, so that it does not move as it expresses
+    shown.camera = (*scene)->framing(settings.view);
+    shown.path = SurfacePath::Tessellation;  // offline frames: exact to the pixel at any size
+    shown.tessellation = settings.tessellation;
+    FrameRequest readBack;
+    readBack.readPixels = true;
 
     std::error_code ec;
     std::filesystem::create_directories(outDir, ec);
@@ -145,9 +159,10 @@ int runPlay(CommandArgs args) {
     for (int k = 0; k < frames; ++k) {
         const double t = start + k / fps;
         if (Status s = binding.evaluate(timeline, t, EndMode::Clamp, weights); !s) return fail(s.message());
-        if (Status s = (*player)->setWeights(weights); !s) return fail(s.message());
-        auto image = (*player)->render();
-        if (!image) return fail(image.error().message);
+        if (Status s = (*scene)->setWeights(weights); !s) return fail(s.message());
+        auto drawn = (*scene)->renderFrame(shown, readBack);
+        if (!drawn) return fail(drawn.error().message);
+        const RenderedImage* image = &drawn->image;
         char name[32];
         std::snprintf(name, sizeof name, "frame_%05d.png", k);
         const std::string path = (std::filesystem::path(outDir) / name).string();

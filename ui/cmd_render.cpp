@@ -8,7 +8,7 @@
 #include "core/io/zcm.h"
 #include "core/io/zsm.h"
 #include "core/model/expression_pose.h"
-#include "engine/headless_render.h"
+#include "engine/scene.h"
 #include "ui/cli/args.h"
 #include "ui/commands.h"
 #include "ui/expression_args.h"
@@ -26,6 +26,43 @@ namespace {
 struct Size {
     int width, height;
 };
+
+// What the options ask for.
+struct RenderRequest {
+    int width = 1280, height = 720;
+    View view = View::Front;
+    Tessellation tessellation;
+    float wireframePixels = 0.0f;
+    bool drawSurfaces = true;
+    bool computePath = false;  // the compute evaluator's grids instead of tessellation
+    int computeGrid = 65;
+    std::vector<LineVertex> lines, points;  // curves, nets, control points, axes
+    LineStyle lineStyle;
+};
+
+// One frame of the surfaces as asked, MSAA 4x, read back.
+Result<RenderedImage> renderImage(Context& context, std::span<const Surface<double>> surfaces,
+                                  const RenderRequest& request) {
+    auto scene = Scene::createOffscreen(context, request.width, request.height, 4);
+    if (!scene) return scene.error();
+    if (Status s = (*scene)->setSurfaces(surfaces); !s) return s.error();
+    SceneView view;
+    view.camera = (*scene)->framing(request.view);
+    view.path = request.computePath ? SurfacePath::Compute : SurfacePath::Tessellation;
+    if (request.computePath)
+        if (Status s = (*scene)->setComputeGrid(request.computeGrid); !s) return s.error();
+    view.tessellation = request.tessellation;
+    view.wireframePixels = request.wireframePixels;
+    view.drawSurfaces = request.drawSurfaces;
+    view.lines = request.lines;
+    view.points = request.points;
+    view.lineStyle = request.lineStyle;
+    FrameRequest frame;
+    frame.readPixels = true;
+    auto drawn = (*scene)->renderFrame(view, frame);
+    if (!drawn) return drawn.error();
+    return std::move(drawn->image);
+}
 
 Size parseSize(const std::string& text) {
     const size_t x = text.find('x');
@@ -169,7 +206,7 @@ int runRender(CommandArgs args) {
         return 1;
     }
     std::printf("device: %s\n", (*context)->deviceName().c_str());
-    auto image = renderHeadless(**context, surfaces, request);
+    auto image = renderImage(**context, surfaces, request);
     if (!image) {
         std::fprintf(stderr, "mimicface render: %s\n", image.error().message.c_str());
         return 1;
