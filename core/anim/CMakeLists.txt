@@ -1,5 +1,6 @@
 # core/anim: expression animation without Vulkan or a window: tracks and timelines, playback
-# state, presets, capture-as-expression, the Live Link Face CSV importer that fills a timeline.
+# state, presets, capture-as-expression, the Live Link Face CSV importer that fills a timeline,
+# and the editor's expression session over them.
 add_library(mimicface_anim STATIC
   track.cpp
   timeline.cpp
@@ -7,6 +8,7 @@ add_library(mimicface_anim STATIC
   presets.cpp
   capture.cpp
   livelink_csv.cpp
+  expression_session.cpp
 )
 target_include_directories(mimicface_anim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mimicface_anim PUBLIC mimicface_io)

@@ -6,11 +6,13 @@ add_executable(anim_tests
   test_presets.cpp
   test_capture.cpp
   test_livelink_csv.cpp
+  test_expression_session.cpp
 )
 target_include_directories(anim_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(anim_tests PRIVATE mimicface_anim Catch2::Catch2WithMain)
 # The committed assets: the generic face, the presets, the Live Link sample (assets/samples).
-target_compile_definitions(anim_tests PRIVATE MIMICFACE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_compile_definitions(anim_tests PRIVATE MIMICFACE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+                                             MIMICFACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(anim_tests TEST_PREFIX "anim: ")
 
 # The glTF export (core/anim/gltf_export), read back with tinygltf.
