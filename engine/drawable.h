@@ -6,8 +6,8 @@
 
 #include "engine/scene_view.h"
 
-#include <span>
 #include <vulkan/vulkan.h>
+#include <span>
 
 namespace mf {
 

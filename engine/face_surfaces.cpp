@@ -88,14 +88,13 @@ Status FaceSurfaces::recordCompute(VkCommandBuffer cmd, int slot, std::span<cons
                                              VK_PIPELINE_STAGE_TESSELLATION_EVALUATION_SHADER_BIT;
     GpuModel::recordUploadBarrier(cmd, readers);
     model_->recordStagedUploads(cmd, readers);
-    const bool blend = blender_ && (blendNeeded_ || !std::equal(weights.begin(), weights.end(), blended_.begin(),
-                                                                 blended_.end()));
+    const bool blend =
+        blender_ && (blendNeeded_ || !std::equal(weights.begin(), weights.end(), blended_.begin(), blended_.end()));
     if (blend && weights.size() != blended_.size())
         return Error{std::to_string(weights.size()) + " weights for " + std::to_string(blended_.size()) +
                      " morph targets"};
     if (blend) allStale_ = true;  // a blend moves every surface
-    const bool evaluate =
-        evaluateGrid && (allStale_ || std::find(stale_.begin(), stale_.end(), 1) != stale_.end());
+    const bool evaluate = evaluateGrid && (allStale_ || std::find(stale_.begin(), stale_.end(), 1) != stale_.end());
     if (evaluate && !evaluator_)
         if (Status s = setComputeGrid(grid_); !s) return s;
     if (!blend && !evaluate) return {};
@@ -128,8 +127,8 @@ Status FaceSurfaces::prepare(const FrameContext& frame) {
         return {};
     }
     if (!tessellation_) {
-        auto renderer = SurfaceRenderer::create(context_, *model_, target_.renderPass, target_.samples, false,
-                                                target_.frameSlots);
+        auto renderer =
+            SurfaceRenderer::create(context_, *model_, target_.renderPass, target_.samples, false, target_.frameSlots);
         if (!renderer) return renderer.error();
         tessellation_ = std::move(*renderer);
     }

@@ -64,8 +64,8 @@ void FramePacer::waitForSlot(Frame& frame) {
     }
     if (frame.statisticsPending) {
         uint64_t counts[2] = {0, 0};  // results come in ascending bit order: clipping, then evaluations
-        if (vkGetQueryPoolResults(context_.device(), frame.statistics.get(), 0, 1, sizeof counts, counts,
-                                  sizeof counts, VK_QUERY_RESULT_64_BIT) == VK_SUCCESS)
+        if (vkGetQueryPoolResults(context_.device(), frame.statistics.get(), 0, 1, sizeof counts, counts, sizeof counts,
+                                  VK_QUERY_RESULT_64_BIT) == VK_SUCCESS)
             statistics_ = {counts[0], counts[1]};
         frame.statisticsPending = false;
     }

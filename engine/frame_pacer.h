@@ -18,7 +18,7 @@ namespace mf {
 
 // What the face's surfaces' draws produced in one frame (pipeline statistics; 0 without them).
 struct FrameStatistics {
-    uint64_t triangles = 0;                 // clipping invocations: the primitives drawn
+    uint64_t triangles = 0;                // clipping invocations: the primitives drawn
     uint64_t tessellationEvaluations = 0;  // evaluation-shader invocations (the tessellation path)
 };
 

@@ -226,7 +226,11 @@ void GpuModel::recordStagedUploads(VkCommandBuffer cmd, VkPipelineStageFlags sta
             vkCmdUpdateBuffer(cmd, baseBuffer_.get(), offset, count * sizeof(glm::vec4), &base_[first]);
         }
     staged_.clear();
-    recordUploadBarrier(cmd, stages);
+    // Then the shaders' reads, and a morph blend's writes of the control points.
+    VkMemoryBarrier uploaded{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    uploaded.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    uploaded.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, stages, 0, 1, &uploaded, 0, nullptr, 0, nullptr);
 }
 
 void GpuModel::recordUploadBarrier(VkCommandBuffer cmd, VkPipelineStageFlags stages) {

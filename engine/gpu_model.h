@@ -42,7 +42,7 @@ public:
     Status stageControlPoints(int surface, int first, std::span<const Vec4<double>> points);
     bool hasStagedUploads() const { return !staged_.empty(); }
     // Records the staged control points' upload (vkCmdUpdateBuffer, outside a render pass) after
-    // every earlier read of them, and before this command buffer's shader reads at `stages`.
+    // every earlier read of them, and before this command buffer's shader reads and writes at `stages`.
     void recordStagedUploads(VkCommandBuffer cmd, VkPipelineStageFlags stages);
 
     // Every surface's control points in surface order, row-major: as Cartesian (x, y, z, w), the

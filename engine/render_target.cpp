@@ -44,8 +44,8 @@ public:
     uint32_t minImageCount() const override { return swapchain_->minImageCount(); }
 
     Result<bool> acquire(VkSemaphore acquired) override {
-        const VkResult r = vkAcquireNextImageKHR(context_.device(), swapchain_->get(), UINT64_MAX, acquired,
-                                                 VK_NULL_HANDLE, &image_);
+        const VkResult r =
+            vkAcquireNextImageKHR(context_.device(), swapchain_->get(), UINT64_MAX, acquired, VK_NULL_HANDLE, &image_);
         if (r == VK_ERROR_OUT_OF_DATE_KHR) return false;
         if (r != VK_SUCCESS && r != VK_SUBOPTIMAL_KHR)
             return Error{"cannot acquire a swapchain image (" + vk::resultName(r) + ")"};

@@ -23,6 +23,12 @@ Scene::~Scene() {
 }
 
 Status Scene::setSurfaces(std::span<const Surface<double>> surfaces) {
+    if (surfaces.empty()) {
+        if (face_) pacer_.retire(std::move(drawables_.front())), drawables_.erase(drawables_.begin());
+        face_ = nullptr;
+        weights_.clear();
+        return {};
+    }
     auto face = FaceSurfaces::create(context_, pacer_, surfaces, drawTarget());
     if (!face) return face.error();
     if (face_) {

@@ -36,7 +36,7 @@ public:
     Scene(const Scene&) = delete;
     Scene& operator=(const Scene&) = delete;
 
-    // The face's surfaces, replacing any before (and their morph targets and renderers).
+    // The face's surfaces, replacing any before (and their morph targets and renderers); none: no face.
     Status setSurfaces(std::span<const Surface<double>> surfaces);
     bool hasSurfaces() const { return face_ != nullptr; }
     int patchCount() const { return face_ ? face_->patchCount() : 0; }  // knot spans: tessellation patches
@@ -95,7 +95,7 @@ private:
     Context& context_;
     std::unique_ptr<RenderTarget> target_;
     FramePacer pacer_;
-    FaceSurfaces* face_ = nullptr;                    // drawables_.front() when there are surfaces
+    FaceSurfaces* face_ = nullptr;  // drawables_.front() when there are surfaces
     std::vector<std::unique_ptr<Drawable>> drawables_;
     std::unique_ptr<LineRenderer> lines_;
     std::vector<double> weights_;

@@ -41,8 +41,8 @@ struct SceneView {
 };
 
 struct FrameRequest {
-    bool readPixels = false;             // the final image, read back after the frame
-    std::optional<VkOffset2D> depthAt;   // the depth buffer at this pixel, read back after the frame
+    bool readPixels = false;            // the final image, read back after the frame
+    std::optional<VkOffset2D> depthAt;  // the depth buffer at this pixel, read back after the frame
     // The caller's draws inside the render pass, after the scene's (the editor's panels).
     std::function<void(VkCommandBuffer)> recordInPass;
 };
@@ -53,9 +53,9 @@ struct RenderedImage {
 };
 
 struct FrameResult {
-    uint64_t frame = 0;        // its number; 0 when it was not drawn
-    bool outOfDate = false;    // a window's swapchain no longer fits: resize, then draw again
-    RenderedImage image;       // with readPixels
+    uint64_t frame = 0;          // its number; 0 when it was not drawn
+    bool outOfDate = false;      // a window's swapchain no longer fits: resize, then draw again
+    RenderedImage image;         // with readPixels
     std::optional<float> depth;  // with depthAt: 1 where nothing was drawn
 };
 

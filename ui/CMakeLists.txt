@@ -36,15 +36,18 @@ find_package(glfw3 REQUIRED)
 add_library(mimicface_editor STATIC
   editor/editor.cpp
   editor/expression_panel.cpp
+  editor/frame_stats.cpp
   editor/glfw_window.cpp
+  editor/imgui_layer.cpp
   editor/orbit_camera.cpp
   editor/panels.cpp
   editor/scene_overlay.cpp
   editor/view_settings.cpp
-  editor/viewport_input.cpp
+  editor/viewport.cpp
 )
 target_include_directories(mimicface_editor PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mimicface_editor PUBLIC mimicface_edit mimicface_anim mimicface_engine PRIVATE PkgConfig::IMGUI glfw)
+target_link_libraries(mimicface_editor PUBLIC mimicface_edit mimicface_anim mimicface_engine
+                                       PRIVATE mimicface_cli PkgConfig::IMGUI glfw)
 target_compile_definitions(mimicface_editor PRIVATE MIMICFACE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_sources(mimicface PRIVATE cmd_edit.cpp)
 target_link_libraries(mimicface PRIVATE mimicface_editor)

@@ -100,8 +100,7 @@ TEST_CASE("the compute path draws the same surfaces as the tessellation path", "
     test::requireNoValidationErrors(*context);
 }
 
-TEST_CASE("edits, re-planned grids and flat shading show in the next frame, two frames in flight",
-          "[engine][scene]") {
+TEST_CASE("edits, re-planned grids and flat shading show in the next frame, two frames in flight", "[engine][scene]") {
     auto context = test::gpuTestContext();
     std::vector<Surface<double>> surfaces = test::sheetModel();
     auto scene = offscreenScene(*context, surfaces, 200, 160, 1, 2);
@@ -129,7 +128,8 @@ TEST_CASE("edits, re-planned grids and flat shading show in the next frame, two 
     CHECK(differingPixels(edited, draw(*fresh, view)) == 0);
     // Flat: one sample per pixel, so every covered pixel has the surface colour exactly.
     std::set<std::array<uint8_t, 3>> colours;
-    for (size_t k = 0; k < edited.rgba.size(); k += 4) colours.insert({edited.rgba[k], edited.rgba[k + 1], edited.rgba[k + 2]});
+    for (size_t k = 0; k < edited.rgba.size(); k += 4)
+        colours.insert({edited.rgba[k], edited.rgba[k + 1], edited.rgba[k + 2]});
     CHECK(colours.size() == 2);
     CHECK(scene->updateControlPoints(9, 0, row).message() == "surface 9 does not exist");
     test::requireNoValidationErrors(*context);
@@ -170,7 +170,8 @@ TEST_CASE("a frame reads back the depth under a pixel, and its statistics count 
 
     // Every grid cell is two triangles, and each reaches the clipper.
     uint64_t triangles = 0;
-    for (const SurfaceGrid& g : scene->evaluator()->grid().surfaces) triangles += 2 * (g.u.size() - 1) * (g.v.size() - 1);
+    for (const SurfaceGrid& g : scene->evaluator()->grid().surfaces)
+        triangles += 2 * (g.u.size() - 1) * (g.v.size() - 1);
     if (context->enabledFeatures().pipelineStatisticsQuery) CHECK(scene->statistics().triangles == triangles);
     auto msaa = offscreenScene(*context, surfaces, 64, 64, 4);
     if (msaa->samples() == VK_SAMPLE_COUNT_4_BIT)

@@ -106,6 +106,36 @@ TEST_CASE("the scene renders frame after frame with new weights", "[engine][scen
     test::requireNoValidationErrors(*context);
 }
 
+TEST_CASE("an edit of the posed face is blended again from the edited base", "[engine][scene][playback]") {
+    auto context = test::gpuTestContext();
+    auto face = readZsm(std::string(MIMICFACE_ASSETS_DIR) + "/generic_face.zsm");
+    REQUIRE(face.ok());
+    const std::vector<DeltaNet> deltas = concatenatedDeltas(test::syntheticExpressions(*face));
+    const std::vector<double> posed = {1, 0, 0.5};
+    const int grid = GENERATE(25, 0);
+    INFO("compute grid " << grid);
+    auto scene = playbackScene(*context, *face, deltas, 160, 160);
+    const SceneView view = faceView(*scene, grid);
+    REQUIRE(scene->setWeights(posed).ok());
+    const RenderedImage before = frame(*scene, view);
+
+    // Every surface moved towards the camera while posed (a translation: the compute grid's plan,
+    // made from the surfaces' arc lengths, stays the same).
+    for (size_t s = 0; s < face->features.size(); ++s) {
+        Surface<double>& surface = face->features[s].surface;
+        for (Vec4<double>& p : surface.controlPoints) p.z += 2.0 * p.w;
+        REQUIRE(scene->updateControlPoints(int(s), 0, surface.controlPoints).ok());
+    }
+    const RenderedImage edited = frame(*scene, view);
+    CHECK(difference(before, edited).pixels > 1000);
+
+    auto fresh = playbackScene(*context, *face, deltas, 160, 160);
+    REQUIRE(fresh->setWeights(posed).ok());
+    (void)faceView(*fresh, grid);  // the same grid; the camera stays the first scene's
+    CHECK(difference(edited, frame(*fresh, view)).pixels == 0);
+    test::requireNoValidationErrors(*context);
+}
+
 TEST_CASE("a scene without morph targets draws the neutral face", "[engine][scene][playback]") {
     auto context = test::gpuTestContext();
     auto face = readZsm(std::string(MIMICFACE_ASSETS_DIR) + "/generic_face.zsm");

@@ -1,10 +1,5 @@
-// The editor's Dear ImGui panels (Appendix D's menus, extended): menu bar, features tree,
-// inspector, view options, the 2D inset, status bar, the file dialog and the quit confirmation.
+#include "ui/editor/panels.h"
 
-#include "ui/editor/editor.h"
-
-#define GLFW_INCLUDE_VULKAN
-#include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include "core/model/feature_ids.h"
@@ -25,65 +20,41 @@ std::string lowerExtension(const std::filesystem::path& p) {
     return e;
 }
 
-}  // namespace
-
-void Editor::drawPanels() {
-    drawMenuBar();
-    drawFeaturesPanel();
-    drawViewPanel();
-    drawStatusBar();
-    drawExpressionsPanel();
-    if (settings_.showInset) drawInset();
-    drawFileDialog();
-    drawQuitDialog();
-    if (showAbout_) {
-        ImGui::OpenPopup("About MimicFace");
-        showAbout_ = false;
-    }
-    if (ImGui::BeginPopupModal("About MimicFace", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::TextUnformatted("MimicFace 0.1.0: a generic 3D human face of 34 NURBS curves and 21 bicubic surfaces.");
-        ImGui::TextUnformatted("Mouse: left click/drag points, drag empty space to box-select, shift adds;");
-        ImGui::TextUnformatted("right drag orbits, middle or shift+right drag pans, wheel zooms, shift+wheel weights.");
-        ImGui::TextUnformatted("Keys: 1-5 views, F frame, M mirror, X/Y/Z held: axis, [ ] weight, Ctrl+Z/Y undo/redo.");
-        if (ImGui::Button("Close")) ImGui::CloseCurrentPopup();
-        ImGui::EndPopup();
-    }
-}
-
-void Editor::drawMenuBar() {
+void drawMenuBar(EditorState& state, EditorCommands& commands) {
     if (!ImGui::BeginMainMenuBar()) return;
     if (ImGui::BeginMenu("File")) {
-        if (ImGui::MenuItem("Open face model...", "Ctrl+O")) showFileDialog_ = true, fileAction_ = FileAction::Open;
-        if (ImGui::MenuItem("Save surface model", "Ctrl+S", false, document_.has(ModelKind::Surfaces)))
-            saveModel(ModelKind::Surfaces, {});
-        if (ImGui::MenuItem("Save curve model", nullptr, false, document_.has(ModelKind::Curves)))
-            saveModel(ModelKind::Curves, {});
-        if (ImGui::MenuItem("Save surface model as...", nullptr, false, document_.has(ModelKind::Surfaces)))
-            showFileDialog_ = true, fileAction_ = FileAction::SaveSurfaces;
-        if (ImGui::MenuItem("Save curve model as...", nullptr, false, document_.has(ModelKind::Curves)))
-            showFileDialog_ = true, fileAction_ = FileAction::SaveCurves;
+        if (ImGui::MenuItem("Open face model...", "Ctrl+O"))
+            state.panels.showFileDialog = true, state.panels.fileAction = PanelState::FileAction::Open;
+        if (ImGui::MenuItem("Save surface model", "Ctrl+S", false, state.document.has(ModelKind::Surfaces)))
+            commands.save(ModelKind::Surfaces, {});
+        if (ImGui::MenuItem("Save curve model", nullptr, false, state.document.has(ModelKind::Curves)))
+            commands.save(ModelKind::Curves, {});
+        if (ImGui::MenuItem("Save surface model as...", nullptr, false, state.document.has(ModelKind::Surfaces)))
+            state.panels.showFileDialog = true, state.panels.fileAction = PanelState::FileAction::SaveSurfaces;
+        if (ImGui::MenuItem("Save curve model as...", nullptr, false, state.document.has(ModelKind::Curves)))
+            state.panels.showFileDialog = true, state.panels.fileAction = PanelState::FileAction::SaveCurves;
         ImGui::Separator();
-        if (ImGui::MenuItem("Exit", "Ctrl+Q")) window_->setShouldClose(true);
+        if (ImGui::MenuItem("Exit", "Ctrl+Q")) commands.requestExit();
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Edit")) {
-        const std::string undoLabel = "Undo " + history_.undoDescription();
-        const std::string redoLabel = "Redo " + history_.redoDescription();
-        if (ImGui::MenuItem(undoLabel.c_str(), "Ctrl+Z", false, history_.canUndo())) undo();
-        if (ImGui::MenuItem(redoLabel.c_str(), "Ctrl+Y", false, history_.canRedo())) redo();
-        bool mirror = history_.mirrorEnabled();
-        if (ImGui::MenuItem("Mirror editing", "M", &mirror)) history_.setMirrorEnabled(mirror);
+        const std::string undoLabel = "Undo " + state.history.undoDescription();
+        const std::string redoLabel = "Redo " + state.history.redoDescription();
+        if (ImGui::MenuItem(undoLabel.c_str(), "Ctrl+Z", false, state.history.canUndo())) commands.undo();
+        if (ImGui::MenuItem(redoLabel.c_str(), "Ctrl+Y", false, state.history.canRedo())) commands.redo();
+        bool mirror = state.history.mirrorEnabled();
+        if (ImGui::MenuItem("Mirror editing", "M", &mirror)) state.history.setMirrorEnabled(mirror);
         ImGui::Separator();
-        if (ImGui::MenuItem("Reset selected points to generic", nullptr, false, !selection_.empty()))
-            if (auto c = history_.resetToGeneric(selection_.logicalPoints())) applyChanges(*c);
+        if (ImGui::MenuItem("Reset selected points to generic", nullptr, false, !state.selection.empty()))
+            report(commands, state.history.resetToGeneric(state.selection.logicalPoints()));
         if (ImGui::MenuItem("Reset selected feature to generic", nullptr, false,
-                            selectedSurface_ >= 0 || selectedCurve_ >= 0)) {
-            auto c = selectedSurface_ >= 0 ? history_.resetFeatureToGeneric(ModelKind::Surfaces, selectedSurface_)
-                                           : history_.resetFeatureToGeneric(ModelKind::Curves, selectedCurve_);
-            if (c) applyChanges(*c);
+                            state.selectedSurface >= 0 || state.selectedCurve >= 0)) {
+            auto c = state.selectedSurface >= 0
+                         ? state.history.resetFeatureToGeneric(ModelKind::Surfaces, state.selectedSurface)
+                         : state.history.resetFeatureToGeneric(ModelKind::Curves, state.selectedCurve);
+            report(commands, c);
         }
-        if (ImGui::MenuItem("Reset whole face to generic"))
-            if (auto c = history_.resetAllToGeneric()) applyChanges(*c);
+        if (ImGui::MenuItem("Reset whole face to generic")) report(commands, state.history.resetAllToGeneric());
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("View")) {
@@ -97,33 +68,66 @@ void Editor::drawMenuBar() {
                      {"Top", "4", StandardView::Top},
                      {"Three-quarter", "5", StandardView::ThreeQuarter}};
         for (const auto& v : views)
-            if (ImGui::MenuItem(v.label, v.key)) (void)setView(v.view);
-        if (ImGui::MenuItem("Frame selection / all", "F")) frameSelection();
+            if (ImGui::MenuItem(v.label, v.key)) state.viewport.setView(state, v.view);
+        if (ImGui::MenuItem("Frame selection / all", "F")) state.viewport.frameSelection(state);
         ImGui::Separator();
-        ImGui::MenuItem("Surface model", nullptr, &settings_.showSurfaces);
-        ImGui::MenuItem("Curve model", nullptr, &settings_.showCurves);
-        ImGui::MenuItem("Control net", nullptr, &settings_.showControlNet);
-        ImGui::MenuItem("Control points", nullptr, &settings_.showControlPoints);
-        ImGui::MenuItem("Axes", nullptr, &settings_.showAxes);
-        ImGui::MenuItem("Wireframe", nullptr, &settings_.wireframe);
-        ImGui::MenuItem("Lighting", nullptr, &settings_.lighting);
-        ImGui::MenuItem("2D view", nullptr, &settings_.showInset);
+        ImGui::MenuItem("Surface model", nullptr, &state.settings.showSurfaces);
+        ImGui::MenuItem("Curve model", nullptr, &state.settings.showCurves);
+        ImGui::MenuItem("Control net", nullptr, &state.settings.showControlNet);
+        ImGui::MenuItem("Control points", nullptr, &state.settings.showControlPoints);
+        ImGui::MenuItem("Axes", nullptr, &state.settings.showAxes);
+        ImGui::MenuItem("Wireframe", nullptr, &state.settings.wireframe);
+        ImGui::MenuItem("Lighting", nullptr, &state.settings.lighting);
+        ImGui::MenuItem("2D view", nullptr, &state.settings.showInset);
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Move")) {
-        ImGui::DragFloat3("offset", &modelOffset_.x, 0.05f);
-        ImGui::DragFloat("scale", &modelScale_, 0.005f, 0.1f, 10.0f);
-        if (ImGui::MenuItem("Reset move")) modelOffset_ = glm::vec3(0), modelScale_ = 1.0f;
+        ImGui::DragFloat3("offset", &state.viewport.modelOffset.x, 0.05f);
+        ImGui::DragFloat("scale", &state.viewport.modelScale, 0.005f, 0.1f, 10.0f);
+        if (ImGui::MenuItem("Reset move")) state.viewport.modelOffset = glm::vec3(0), state.viewport.modelScale = 1.0f;
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Help")) {
-        if (ImGui::MenuItem("About")) showAbout_ = true;
+        if (ImGui::MenuItem("About")) state.panels.showAbout = true;
         ImGui::EndMenu();
     }
     ImGui::EndMainMenuBar();
 }
 
-void Editor::drawFeaturesPanel() {
+void drawInspectorPanel(EditorState& state, EditorCommands& commands) {
+    ImGui::TextUnformatted("Inspector");
+    ImGui::Separator();
+    const SelectedPoint* active = state.selection.active();
+    if (!active) {
+        ImGui::TextDisabled("Click a control point to edit it.");
+        return;
+    }
+    ImGui::Text("%s", describe(active->ref).c_str());
+    const int copies = static_cast<int>(state.document.copies(active->logical).size());
+    if (copies > 1) ImGui::TextDisabled("shared by %d features (one logical point)", copies);
+    if (state.selection.size() > 1) ImGui::Text("%d points selected", state.selection.size());
+    const int mirror = state.document.mirrorMap().mirrorOf(active->logical);
+    ImGui::TextDisabled("mirror: %s", mirror < 0 ? "none" : mirror == active->logical ? "on the plane" : "paired");
+
+    // The document's up-down boxes: drag fields with step buttons; each change is one undo step.
+    glm::dvec3 p = state.document.position(active->logical);
+    double weight = state.document.weight(active->logical);
+    const double step = 0.01, fastStep = 0.1;
+    bool moved = false;
+    moved |= ImGui::InputScalar("X", ImGuiDataType_Double, &p.x, &step, &fastStep, "%.5f");
+    moved |= ImGui::InputScalar("Y", ImGuiDataType_Double, &p.y, &step, &fastStep, "%.5f");
+    moved |= ImGui::InputScalar("Z", ImGuiDataType_Double, &p.z, &step, &fastStep, "%.5f");
+    if (moved) report(commands, state.history.setPosition(active->logical, p));
+    const double weightStep = 0.05;
+    if (ImGui::InputScalar("Weight", ImGuiDataType_Double, &weight, &weightStep, &weightStep, "%.5f")) {
+        const int points[1] = {active->logical};
+        report(commands, state.history.setWeight(points, weight));
+    }
+    if (ImGui::Button("Reset point to generic"))
+        report(commands, state.history.resetToGeneric(state.selection.logicalPoints()));
+}
+
+void drawFeaturesPanel(EditorState& state, EditorCommands& commands) {
     const ImGuiIO& io = ImGui::GetIO();
     const float top = ImGui::GetFrameHeight();
     ImGui::SetNextWindowPos(ImVec2(0, top));
@@ -132,76 +136,35 @@ void Editor::drawFeaturesPanel() {
         ImGui::End();
         return;
     }
-    auto select = [this](ModelKind kind, int id) {
-        selectedSurface_ = kind == ModelKind::Surfaces ? id : -1;
-        selectedCurve_ = kind == ModelKind::Curves ? id : -1;
-        selection_.clear();
-        frameSelection();  // on the feature
+    auto select = [&state](ModelKind kind, int id) {
+        state.selectedSurface = kind == ModelKind::Surfaces ? id : -1;
+        state.selectedCurve = kind == ModelKind::Curves ? id : -1;
+        state.selection.clear();
+        state.viewport.frameSelection(state);  // on the feature
     };
     ImGui::BeginChild("tree", ImVec2(0, ImGui::GetContentRegionAvail().y * 0.55f), true);
-    if (document_.surfaces() && ImGui::TreeNodeEx("Surfaces", ImGuiTreeNodeFlags_DefaultOpen)) {
-        for (const SurfaceFeature& f : document_.surfaces()->features) {
+    if (state.document.surfaces() && ImGui::TreeNodeEx("Surfaces", ImGuiTreeNodeFlags_DefaultOpen)) {
+        for (const SurfaceFeature& f : state.document.surfaces()->features) {
             const std::string label = std::to_string(f.id) + " " + std::string(featureName(f.id));
-            if (ImGui::Selectable(label.c_str(), selectedSurface_ == f.id)) select(ModelKind::Surfaces, f.id);
+            if (ImGui::Selectable(label.c_str(), state.selectedSurface == f.id)) select(ModelKind::Surfaces, f.id);
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", f.description.c_str());
         }
         ImGui::TreePop();
     }
-    if (document_.curves() && ImGui::TreeNodeEx("Curves", ImGuiTreeNodeFlags_DefaultOpen)) {
-        for (const CurveFeature& f : document_.curves()->features) {
+    if (state.document.curves() && ImGui::TreeNodeEx("Curves", ImGuiTreeNodeFlags_DefaultOpen)) {
+        for (const CurveFeature& f : state.document.curves()->features) {
             const std::string label = std::to_string(f.id) + " " + std::string(featureName(f.id));
-            if (ImGui::Selectable(label.c_str(), selectedCurve_ == f.id)) select(ModelKind::Curves, f.id);
+            if (ImGui::Selectable(label.c_str(), state.selectedCurve == f.id)) select(ModelKind::Curves, f.id);
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", f.description.c_str());
         }
         ImGui::TreePop();
     }
     ImGui::EndChild();
-    drawInspectorPanel();
+    drawInspectorPanel(state, commands);
     ImGui::End();
 }
 
-void Editor::drawInspectorPanel() {
-    ImGui::TextUnformatted("Inspector");
-    ImGui::Separator();
-    const SelectedPoint* active = selection_.active();
-    if (!active) {
-        ImGui::TextDisabled("Click a control point to edit it.");
-        return;
-    }
-    ImGui::Text("%s", describe(active->ref).c_str());
-    const int copies = static_cast<int>(document_.copies(active->logical).size());
-    if (copies > 1) ImGui::TextDisabled("shared by %d features (one logical point)", copies);
-    if (selection_.size() > 1) ImGui::Text("%d points selected", selection_.size());
-    const int mirror = document_.mirrorMap().mirrorOf(active->logical);
-    ImGui::TextDisabled("mirror: %s", mirror < 0 ? "none" : mirror == active->logical ? "on the plane" : "paired");
-
-    // The document's up-down boxes: drag fields with step buttons; each change is one undo step.
-    glm::dvec3 p = document_.position(active->logical);
-    double weight = document_.weight(active->logical);
-    const double step = 0.01, fastStep = 0.1;
-    bool moved = false;
-    moved |= ImGui::InputScalar("X", ImGuiDataType_Double, &p.x, &step, &fastStep, "%.5f");
-    moved |= ImGui::InputScalar("Y", ImGuiDataType_Double, &p.y, &step, &fastStep, "%.5f");
-    moved |= ImGui::InputScalar("Z", ImGuiDataType_Double, &p.z, &step, &fastStep, "%.5f");
-    if (moved) {
-        if (auto c = history_.setPosition(active->logical, p))
-            applyChanges(*c);
-        else
-            setMessage(c.error().message, true);
-    }
-    const double weightStep = 0.05;
-    if (ImGui::InputScalar("Weight", ImGuiDataType_Double, &weight, &weightStep, &weightStep, "%.5f")) {
-        const int points[1] = {active->logical};
-        if (auto c = history_.setWeight(points, weight))
-            applyChanges(*c);
-        else
-            setMessage(c.error().message, true);
-    }
-    if (ImGui::Button("Reset point to generic"))
-        if (auto c = history_.resetToGeneric(selection_.logicalPoints())) applyChanges(*c);
-}
-
-void Editor::drawViewPanel() {
+void drawViewPanel(EditorState& state) {
     const ImGuiIO& io = ImGui::GetIO();
     const float top = ImGui::GetFrameHeight();
     ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - kSidePanelWidth, top));
@@ -210,7 +173,7 @@ void Editor::drawViewPanel() {
         ImGui::End();
         return;
     }
-    ViewSettings& s = settings_;
+    ViewSettings& s = state.settings;
     ImGui::Checkbox("Surfaces", &s.showSurfaces);
     ImGui::SameLine();
     ImGui::Checkbox("Curves", &s.showCurves);
@@ -220,8 +183,8 @@ void Editor::drawViewPanel() {
     ImGui::Checkbox("Axes", &s.showAxes);
     ImGui::SameLine();
     ImGui::Checkbox("Wireframe", &s.wireframe);
-    bool mirror = history_.mirrorEnabled();
-    if (ImGui::Checkbox("Mirror editing (M)", &mirror)) history_.setMirrorEnabled(mirror);
+    bool mirror = state.history.mirrorEnabled();
+    if (ImGui::Checkbox("Mirror editing (M)", &mirror)) state.history.setMirrorEnabled(mirror);
     if (ImGui::CollapsingHeader("Lighting")) {
         ImGui::Checkbox("Lighting on", &s.lighting);
         ImGui::SliderFloat("Ambient", &s.ambient, 0.0f, 1.0f);
@@ -236,7 +199,8 @@ void Editor::drawViewPanel() {
                 ImGui::SliderFloat("Sample pixels", &s.computeEdgePixels, 2.0f, 32.0f);
             else
                 ImGui::SliderInt("Grid", &s.computeGrid, 9, 129);
-            ImGui::Text("grid %d: about %d x %d vertices per surface", meshGrid_, meshGrid_, meshGrid_);
+            const int grid = state.figures.computeGrid;
+            ImGui::Text("grid %d: about %d x %d vertices per surface", grid, grid, grid);
         }
         ImGui::Checkbox("Adaptive", &s.adaptiveTessellation);
         if (s.adaptiveTessellation)
@@ -255,7 +219,7 @@ void Editor::drawViewPanel() {
     ImGui::End();
 }
 
-void Editor::drawStatusBar() {
+void drawStatusBar(const EditorState& state) {
     const ImGuiIO& io = ImGui::GetIO();
     const float height = ImGui::GetFrameHeight();
     ImGui::SetNextWindowPos(ImVec2(0, io.DisplaySize.y - height));
@@ -263,26 +227,28 @@ void Editor::drawStatusBar() {
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(6, 2));
     if (ImGui::Begin("Status", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar)) {
         const std::string selection =
-            selection_.active() ? describe(selection_.active()->ref) +
-                                      (selection_.size() > 1 ? " +" + std::to_string(selection_.size() - 1) : "")
-            : selectedSurface_ >= 0 ? "surface " + std::to_string(selectedSurface_)
-            : selectedCurve_ >= 0   ? "curve " + std::to_string(selectedCurve_)
-                                    : "nothing selected";
-        ImGui::Text("%s | %.1f ms | %llu triangles | %s%s | %s%s", context_->deviceName().c_str(), lastFrameMs_,
-                    static_cast<unsigned long long>(trianglesDrawn_), selection.c_str(),
-                    document_.dirty() ? " | modified" : "", history_.mirrorEnabled() ? "mirror on" : "mirror off",
-                    posed() ? " | posed: points hidden, zero the expressions to edit" : "");
-        if (!message_.empty()) {
+            state.selection.active()
+                ? describe(state.selection.active()->ref) +
+                      (state.selection.size() > 1 ? " +" + std::to_string(state.selection.size() - 1) : "")
+            : state.selectedSurface >= 0 ? "surface " + std::to_string(state.selectedSurface)
+            : state.selectedCurve >= 0   ? "curve " + std::to_string(state.selectedCurve)
+                                         : "nothing selected";
+        ImGui::Text("%s | %.1f ms | %llu triangles | %s%s | %s%s", state.figures.device.c_str(), state.figures.frameMs,
+                    static_cast<unsigned long long>(state.figures.triangles), selection.c_str(),
+                    state.document.dirty() ? " | modified" : "",
+                    state.history.mirrorEnabled() ? "mirror on" : "mirror off",
+                    state.expressions.posed() ? " | posed: points hidden, zero the expressions to edit" : "");
+        if (!state.message.empty()) {
             ImGui::SameLine();
-            ImGui::TextColored(messageIsError_ ? ImVec4(1, 0.4f, 0.4f, 1) : ImVec4(0.7f, 0.9f, 0.7f, 1), "| %s",
-                               message_.c_str());
+            ImGui::TextColored(state.messageIsError ? ImVec4(1, 0.4f, 0.4f, 1) : ImVec4(0.7f, 0.9f, 0.7f, 1), "| %s",
+                               state.message.c_str());
         }
     }
     ImGui::End();
     ImGui::PopStyleVar();
 }
 
-void Editor::drawInset() {
+void drawInset(EditorState& state) {
     // The document's small 2D window: the control nets projected on XOY, YOZ or ZOX.
     const ImGuiIO& io = ImGui::GetIO();
     const ImVec2 size(kSidePanelWidth, 260);
@@ -293,12 +259,12 @@ void Editor::drawInset() {
         ImGui::End();
         return;
     }
-    ImGui::Combo("plane", &settings_.insetPlane, "XOY\0YOZ\0ZOX\0");
-    const int plane = std::clamp(settings_.insetPlane, 0, 2);
+    ImGui::Combo("plane", &state.settings.insetPlane, "XOY\0YOZ\0ZOX\0");
+    const int plane = std::clamp(state.settings.insetPlane, 0, 2);
     auto project = [plane](const glm::dvec3& p) {
         return plane == 0 ? glm::dvec2(p.x, -p.y) : plane == 1 ? glm::dvec2(p.z, -p.y) : glm::dvec2(p.x, p.z);
     };
-    const auto positions = document_.logicalPositions();
+    const auto positions = state.document.logicalPositions();
     glm::dvec2 lo(1e300), hi(-1e300);
     for (const glm::dvec3& p : positions) lo = glm::min(lo, project(p)), hi = glm::max(hi, project(p));
     const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -316,10 +282,10 @@ void Editor::drawInset() {
             draw->AddLine(toScreen(cartesian(s.at(i0 + k * di, j0 + k * dj))),
                           toScreen(cartesian(s.at(i0 + (k + 1) * di, j0 + (k + 1) * dj))), colour);
     };
-    if (document_.surfaces())
-        for (const SurfaceFeature& f : document_.surfaces()->features) {
+    if (state.document.surfaces())
+        for (const SurfaceFeature& f : state.document.surfaces()->features) {
             const Surface<double>& s = f.surface;
-            const bool selected = f.id == selectedSurface_;
+            const bool selected = f.id == state.selectedSurface;
             const ImU32 colour = selected ? IM_COL32(80, 140, 255, 255) : IM_COL32(170, 170, 170, 200);
             const int rows = selected ? s.rows : 2, cols = selected ? s.cols : 2;
             for (int r = 0; r < rows; ++r)
@@ -327,30 +293,33 @@ void Editor::drawInset() {
             for (int c = 0; c < cols; ++c)
                 polyline(s, 0, c * (s.cols - 1) / std::max(cols - 1, 1), 1, 0, s.rows, colour);
         }
-    for (int l : selection_.logicalPoints())
-        draw->AddCircleFilled(toScreen(document_.position(l)), 3.0f, IM_COL32(255, 220, 0, 255));
+    for (int l : state.selection.logicalPoints())
+        draw->AddCircleFilled(toScreen(state.document.position(l)), 3.0f, IM_COL32(255, 220, 0, 255));
     ImGui::End();
 }
 
-void Editor::drawFileDialog() {
-    if (showFileDialog_) {
+void drawFileDialog(EditorState& state, EditorCommands& commands) {
+    PanelState& panels = state.panels;
+    const PanelState::FileAction action = panels.fileAction;
+    if (panels.showFileDialog) {
         ImGui::OpenPopup("File");
-        showFileDialog_ = false;
-        if (filePath_.empty())
-            filePath_ = fileAction_ == FileAction::SaveCurves ? document_.curvePath() : document_.surfacePath();
+        panels.showFileDialog = false;
+        if (panels.filePath.empty())
+            panels.filePath = action == PanelState::FileAction::SaveCurves ? state.document.curvePath()
+                                                                           : state.document.surfacePath();
     }
     if (!ImGui::BeginPopupModal("File", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-    const char* title = fileAction_ == FileAction::Open           ? "Open a face model (.zsm or .zcm)"
-                        : fileAction_ == FileAction::SaveSurfaces ? "Save the surface model as (.zsm)"
-                                                                  : "Save the curve model as (.zcm)";
+    const char* title = action == PanelState::FileAction::Open           ? "Open a face model (.zsm or .zcm)"
+                        : action == PanelState::FileAction::SaveSurfaces ? "Save the surface model as (.zsm)"
+                                                                         : "Save the curve model as (.zcm)";
     ImGui::TextUnformatted(title);
     char buffer[1024];
-    std::snprintf(buffer, sizeof buffer, "%s", filePath_.c_str());
+    std::snprintf(buffer, sizeof buffer, "%s", panels.filePath.c_str());
     ImGui::SetNextItemWidth(520);
-    if (ImGui::InputText("path", buffer, sizeof buffer)) filePath_ = buffer;
+    if (ImGui::InputText("path", buffer, sizeof buffer)) panels.filePath = buffer;
     // The folder's face models, to pick from.
     std::error_code error;
-    std::filesystem::path folder = std::filesystem::path(filePath_).parent_path();
+    std::filesystem::path folder = std::filesystem::path(panels.filePath).parent_path();
     if (folder.empty()) folder = ".";
     ImGui::BeginChild("files", ImVec2(520, 200), true);
     if (std::filesystem::is_directory(folder, error))
@@ -359,81 +328,72 @@ void Editor::drawFileDialog() {
             if (entry.is_directory(error) || ext == ".zsm" || ext == ".zcm") {
                 const std::string name = entry.path().filename().string() + (entry.is_directory(error) ? "/" : "");
                 if (ImGui::Selectable(name.c_str()))
-                    filePath_ = (entry.path() / (entry.is_directory(error) ? "" : "")).string();
+                    panels.filePath = (entry.path() / (entry.is_directory(error) ? "" : "")).string();
             }
         }
     ImGui::EndChild();
-    const bool mustConfirm = fileAction_ == FileAction::Open && document_.dirty();
-    if (mustConfirm) ImGui::Checkbox("Discard the unsaved changes of the open face", &discardChanges_);
-    ImGui::BeginDisabled(mustConfirm && !discardChanges_);
-    const bool confirm = ImGui::Button(fileAction_ == FileAction::Open ? "Open" : "Save");
+    const bool mustConfirm = action == PanelState::FileAction::Open && state.document.dirty();
+    if (mustConfirm) ImGui::Checkbox("Discard the unsaved changes of the open face", &panels.discardChanges);
+    ImGui::BeginDisabled(mustConfirm && !panels.discardChanges);
+    const bool confirm = ImGui::Button(action == PanelState::FileAction::Open ? "Open" : "Save");
     ImGui::EndDisabled();
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
     if (confirm) {
-        discardChanges_ = false;
-        if (fileAction_ == FileAction::Open) openModel(filePath_);
-        if (fileAction_ == FileAction::SaveSurfaces) saveModel(ModelKind::Surfaces, filePath_);
-        if (fileAction_ == FileAction::SaveCurves) saveModel(ModelKind::Curves, filePath_);
+        panels.discardChanges = false;
+        if (action == PanelState::FileAction::Open) commands.open(panels.filePath);
+        if (action == PanelState::FileAction::SaveSurfaces) commands.save(ModelKind::Surfaces, panels.filePath);
+        if (action == PanelState::FileAction::SaveCurves) commands.save(ModelKind::Curves, panels.filePath);
         ImGui::CloseCurrentPopup();
     }
     ImGui::EndPopup();
 }
 
-void Editor::drawQuitDialog() {
-    if (showQuitDialog_) {
+void drawQuitDialog(EditorState& state, EditorCommands& commands) {
+    if (state.panels.showQuitDialog) {
         ImGui::OpenPopup("Unsaved changes");
-        showQuitDialog_ = false;
+        state.panels.showQuitDialog = false;
     }
     if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
     ImGui::TextUnformatted("The face has unsaved changes.");
     if (ImGui::Button("Save and exit")) {
-        const bool saved = document_.saveAll().ok();
+        const bool saved = state.document.saveAll().ok();
         if (saved)
-            quitRequested_ = true;
+            commands.quit();
         else
-            setMessage("save failed: nothing was lost, the editor stays open", true);
+            commands.message("save failed: nothing was lost, the editor stays open", true);
         ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Exit without saving")) quitRequested_ = true;
+    if (ImGui::Button("Exit without saving")) commands.quit();
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
 }
 
-void Editor::openModel(const std::string& path) {
-    auto document = FaceDocument::open(path);
-    if (!document) {
-        setMessage(document.error().message, true);
-        return;
+}  // namespace
+
+void drawPanels(EditorState& state, EditorCommands& commands) {
+    drawMenuBar(state, commands);
+    drawFeaturesPanel(state, commands);
+    drawViewPanel(state);
+    drawStatusBar(state);
+    drawExpressionsPanel(state, commands);
+    if (state.settings.showInset) drawInset(state);
+    drawFileDialog(state, commands);
+    drawQuitDialog(state, commands);
+    if (state.panels.showAbout) {
+        ImGui::OpenPopup("About MimicFace");
+        state.panels.showAbout = false;
     }
-    setMessage("opened " + path);
-    reloadDocument(std::move(*document));
-    window_->setTitle("MimicFace - " + path);
-}
-
-void Editor::saveModel(ModelKind kind, const std::string& path) {
-    if (Status s = document_.save(kind, path); !s)
-        setMessage("not saved: " + s.message(), true);
-    else
-        setMessage("saved " + (kind == ModelKind::Surfaces ? document_.surfacePath() : document_.curvePath()));
-}
-
-void Editor::undo() {
-    if (drag_) return;
-    if (auto c = history_.undo())
-        applyChanges(*c);
-    else
-        setMessage(c.error().message, true);
-}
-
-void Editor::redo() {
-    if (drag_) return;
-    if (auto c = history_.redo())
-        applyChanges(*c);
-    else
-        setMessage(c.error().message, true);
+    if (ImGui::BeginPopupModal("About MimicFace", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::TextUnformatted("MimicFace 0.1.0: a generic 3D human face of 34 NURBS curves and 21 bicubic surfaces.");
+        ImGui::TextUnformatted("Mouse: left click/drag points, drag empty space to box-select, shift adds;");
+        ImGui::TextUnformatted("right drag orbits, middle or shift+right drag pans, wheel zooms, shift+wheel weights.");
+        ImGui::TextUnformatted("Keys: 1-5 views, F frame, M mirror, X/Y/Z held: axis, [ ] weight, Ctrl+Z/Y undo/redo.");
+        if (ImGui::Button("Close")) ImGui::CloseCurrentPopup();
+        ImGui::EndPopup();
+    }
 }
 
 }  // namespace mf

@@ -84,4 +84,28 @@ OverlayGeometry buildOverlay(const FaceDocument& document, const Selection& sele
     return g;
 }
 
+SceneView editorSceneView(const ViewSettings& settings, const ViewportController& viewport, int highlightSurface,
+                          const OverlayGeometry& overlay) {
+    SceneView v;
+    v.camera = viewport.sceneCamera();
+    v.path = settings.computePath ? SurfacePath::Compute : SurfacePath::Tessellation;
+    v.tessellation.fixedLevel = settings.adaptiveTessellation ? 0 : std::clamp(settings.fixedLevel, 1, 64);
+    v.tessellation.targetEdgePixels = settings.targetEdgePixels;
+    v.shading = settings.lighting ? Shading::Lit : Shading::Flat;
+    v.lighting.ambient = settings.ambient;
+    v.lighting.diffuse = settings.diffuse;
+    v.lighting.specular = settings.specular;
+    v.lighting.surfaceColour = settings.surfaceColour;
+    v.wireframePixels = settings.wireframe ? 1.0f : 0.0f;
+    v.highlightSurface = highlightSurface;
+    v.drawSurfaces = settings.showSurfaces;
+    v.lines = overlay.lines;
+    v.points = overlay.points;
+    v.lineStyle.lineWidth = settings.lineWidth;
+    v.lineStyle.pointSize = settings.pointSize;
+    const float background[4] = {0.16f, 0.17f, 0.19f, 1.0f};
+    std::copy(std::begin(background), std::end(background), v.background);
+    return v;
+}
+
 }  // namespace mf

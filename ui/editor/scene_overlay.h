@@ -1,12 +1,14 @@
 #pragma once
-// The lines and points the editor draws over (and with) the surfaces: the curve model as
-// polylines, the control nets (the document's "bounding polygon"), the control points (selected
-// ones highlighted) and the axes, as LineRenderer vertices.
+// What the editor draws: the lines and points over (and with) the surfaces (the curve model as
+// polylines, the control nets (the document's "bounding polygon"), the control points, selected
+// ones highlighted, and the axes, as LineRenderer vertices), and the scene view of a frame.
 
 #include "core/edit/face_document.h"
 #include "core/edit/selection.h"
 #include "engine/line_renderer.h"
+#include "engine/scene_view.h"
 #include "ui/editor/view_settings.h"
+#include "ui/editor/viewport.h"
 
 #include <vector>
 
@@ -23,5 +25,9 @@ struct OverlayGeometry {
 OverlayGeometry buildOverlay(const FaceDocument& document, const Selection& selection, const ViewSettings& settings,
                              const std::vector<char>& visiblePoints, int highlightSurface, int highlightCurve,
                              int hoveredPoint);
+
+// A frame of the editor's 3D view: its camera and options, the overlay, the selected surface tinted.
+SceneView editorSceneView(const ViewSettings& settings, const ViewportController& viewport, int highlightSurface,
+                          const OverlayGeometry& overlay);
 
 }  // namespace mf

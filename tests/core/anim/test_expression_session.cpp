@@ -135,7 +135,7 @@ TEST_CASE("a Live Link capture imported plays looping, scrubs and stops", "[anim
     CHECK(session.playback().time() == Approx(18.5).margin(1e-9));
     session.scrub(30);
     CHECK(session.playback().playing());  // scrubbing keeps playing
-    CHECK(session.posed());  // the sweep is half way through its channels
+    CHECK(session.posed());               // the sweep is half way through its channels
     REQUIRE(session.binding().evaluate(session.timeline(), 30, EndMode::Loop, expected).ok());
     CHECK(weightsOf(session) == expected);
     session.stop();
