@@ -36,6 +36,7 @@ find_package(glfw3 REQUIRED)
 add_library(mimicface_editor STATIC
   editor/editor.cpp
   editor/expression_panel.cpp
+  editor/frame_loop.cpp
   editor/frame_stats.cpp
   editor/glfw_window.cpp
   editor/imgui_layer.cpp

@@ -171,13 +171,19 @@ mimicface_cli_test(NAME fidelity.bad-samples EXIT 2 MATCH "--samples: 0 is outsi
 mimicface_cli_test(NAME fidelity.missing-scan EXIT 1 MATCH "/no/scan.obj: no such file" COMMAND fidelity --scan /no/scan.obj)
 
 # The editor window under Xvfb (scripts/setup installs xvfb); one at a time, as xvfb-run -a races.
+# The idle probe leaves the editor alone, moves the pointer and closes the window with X11 calls
+# (libx11-dev comes with libglfw3-dev).
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
-add_executable(editor_tests editor/editor_run.cpp editor/test_editor_window.cpp)
+find_package(X11 REQUIRED)
+add_executable(idle_probe editor/idle_probe.cpp)
+target_link_libraries(idle_probe PRIVATE X11::X11)
+add_executable(editor_tests editor/editor_run.cpp editor/test_editor_window.cpp editor/test_editor_idle.cpp)
 target_include_directories(editor_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(editor_tests PRIVATE mimicface_edit opencv_core opencv_imgcodecs opencv_imgproc Catch2::Catch2WithMain)
 target_compile_definitions(editor_tests PRIVATE MIMICFACE_EXE="$<TARGET_FILE:mimicface>"
+                                                MIMICFACE_IDLE_PROBE="$<TARGET_FILE:idle_probe>"
                                                 MIMICFACE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
-add_dependencies(editor_tests mimicface)
+add_dependencies(editor_tests mimicface idle_probe)
 catch_discover_tests(editor_tests PROPERTIES RESOURCE_LOCK xvfb)
 add_test(NAME cli.edit.no-display
          COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY $<TARGET_FILE:mimicface> edit)

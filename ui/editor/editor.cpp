@@ -55,6 +55,7 @@ Status Editor::initialise() {
     auto window = GlfwWindow::create(options_.width, options_.height, "MimicFace");
     if (!window) return window.error();
     window_ = std::move(*window);
+    loop_ = std::make_unique<FrameLoop>(window_->get());
     ContextOptions contextOptions;
     contextOptions.validation = options_.validate;
     contextOptions.device = options_.device;
@@ -112,7 +113,7 @@ Status Editor::loadFace() {
 
 int Editor::run() {
     while (!quitRequested_) {
-        glfwPollEvents();
+        loop_->waitForEvents(drawsContinuously());
         if (window_->shouldClose()) {
             if (!state_.document.dirty() || script_) break;
             window_->setShouldClose(false);
@@ -120,15 +121,17 @@ int Editor::run() {
         }
         if (script_ && scriptWaitFrames_ == 0 && !stepScript()) break;
         const VkExtent2D size = window_->framebufferSize();
-        if (size.width == 0 || size.height == 0) {  // minimised
+        if (size.width == 0 || size.height == 0) {  // minimised: nothing to draw until it comes back
             glfwWaitEvents();
             continue;
         }
+        if (!loop_->frameDue(drawsContinuously())) continue;
         if (Status s = drawFrame(); !s) {
             std::fprintf(stderr, "mimicface edit: %s\n", s.message().c_str());
             exitCode_ = 1;
             break;
         }
+        loop_->frameDrawn();
         if (scriptWaitFrames_ > 0) --scriptWaitFrames_;
     }
     return finish();
@@ -196,7 +199,10 @@ Status Editor::drawFrame(bool capture) {
         scene_->renderFrame(editorSceneView(state_.settings, viewport, state_.selectedSurface, overlay), request);
     if (!frame) return frame.error();
     if (frame->frame == 0) return resizeTarget();  // the swapchain was out of date: nothing drawn
-    if (frame->depth) viewport.selectSurfaceAt(state_, *this, *pick, *frame->depth);
+    if (frame->depth) {
+        viewport.selectSurfaceAt(state_, *this, *pick, *frame->depth);
+        loop_->requestFrames();  // the surface selected shows tinted
+    }
     if (capture) captured_ = std::move(frame->image);
 
     state_.figures.frameMs = millisecondsSince(start);
@@ -278,6 +284,7 @@ Status Editor::play(const std::string& path) {
 void Editor::changed(const ChangedRanges& changes) {
     if (changes.empty()) return;
     editTime_ = Clock::now();
+    loop_->requestFrames();
     if (!scene_->hasSurfaces()) return;
     for (const IndexRange& r : changes.surfaces()) {
         const Surface<double>& s = state_.document.surfaces()->features[size_t(r.feature)].surface;
@@ -302,6 +309,7 @@ void Editor::open(const std::string& path) {
     state_.history = EditHistory(state_.document);
     if (Status s = loadFace(); !s) message(s.message(), true);
     window_->setTitle("MimicFace - " + path);
+    loop_->requestFrames(FrameLoop::kFramesAfterInput);
 }
 
 void Editor::save(ModelKind kind, const std::string& path) {

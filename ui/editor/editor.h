@@ -3,7 +3,8 @@
 // panels over the face, viewport interaction, and a scripted mode that drives the same code
 // paths. Editor composes its parts and is the ScriptView that scripts drive and the
 // EditorCommands that panels and the viewport call:
-//   the window (glfw_window.h) and ImGui on it (imgui_layer.h);
+//   the window (glfw_window.h), its frame loop (frame_loop.h: a frame only when something changed)
+//   and ImGui on it (imgui_layer.h);
 //   the scene (engine/scene.h), which owns everything on the GPU and the frames in flight;
 //   the editor's state (editor_state.h): the document and its history, the selection, the view
 //   options, the expression session (core/anim/expression_session.h) and the viewport
@@ -14,6 +15,7 @@
 #include "engine/scene.h"
 #include "ui/editor/editor_commands.h"
 #include "ui/editor/editor_state.h"
+#include "ui/editor/frame_loop.h"
 #include "ui/editor/frame_stats.h"
 #include "ui/editor/glfw_window.h"
 #include "ui/editor/imgui_layer.h"
@@ -78,6 +80,8 @@ private:
     Status initialise();
     // The document's surfaces and expression units into the scene, the expressions loaded, the view framed.
     Status loadFace();
+    // Frames every iteration: a running script (its wait-frames counts frames) or playback.
+    bool drawsContinuously() const { return script_ || state_.expressions.playback().playing(); }
     // One frame: playback, panels, input, then the scene's frame; capture: its pixels into captured_.
     Status drawFrame(bool capture = false);
     void updateComputeGrid();
@@ -89,10 +93,11 @@ private:
 
     EditorOptions options_;
     EditorState state_;
-    // Destroyed in reverse: ImGui and the scene (its swapchain) before the window's surface, the
-    // window before the Vulkan instance.
+    // Destroyed in reverse: ImGui (which hands the loop's callbacks back) and the scene (its
+    // swapchain) before the loop and the window's surface, the window before the Vulkan instance.
     std::unique_ptr<Context> context_;
     std::unique_ptr<GlfwWindow> window_;
+    std::unique_ptr<FrameLoop> loop_;
     std::unique_ptr<Scene> scene_;
     std::unique_ptr<ImGuiLayer> imgui_;
     std::optional<ScriptRunner> script_;
