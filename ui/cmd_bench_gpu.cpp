@@ -133,6 +133,10 @@ int benchGpu(CommandArgs args) {
         return 1;
     }
     Scene& scene = *editorScene->scene;
+    // The editor's adaptive grid for this view, chosen afresh (no grid in use to keep).
+    const auto [lo, hi] = controlPointBounds(std::span<const Surface<double>>(surfaces));
+    const float pixels = pixelsPerUnit(editorScene->view.camera, glm::vec3((lo + hi) * 0.5), 720.0f);
+    const int defaultGrid = scene.adaptiveComputeGrid(pixels, kDefaultComputeEdgePixels);
 
     // Compute against CPU on the same points (the compute grid's).
     if (Status s = scene.setComputeGrid(kGrid); !s) {
@@ -177,12 +181,10 @@ int benchGpu(CommandArgs args) {
     for (BenchScene* b : {&*editorScene, &*renderScene}) {  // the floor: a frame that clears (and resolves)
         SceneView empty = b->view;
         empty.drawSurfaces = false;
+        empty.path = SurfacePath::Tessellation;  // nothing to evaluate either
         frames.push_back(timeFrames(*b, empty, "empty", 0, false));
     }
     for (int level : {4, 8, 16, 32, 0}) frames.push_back(benchTessellation(*editorScene, level));
-    const auto [lo, hi] = controlPointBounds(std::span<const Surface<double>>(surfaces));
-    const float pixels = pixelsPerUnit(editorScene->view.camera, glm::vec3((lo + hi) * 0.5), 720.0f);
-    const int defaultGrid = renderScene->scene->adaptiveComputeGrid(pixels, kDefaultComputeEdgePixels);
     std::vector<int> grids = {17, 25, 33, 65};
     if (std::find(grids.begin(), grids.end(), defaultGrid) == grids.end()) grids.push_back(defaultGrid);
     std::sort(grids.begin(), grids.end());

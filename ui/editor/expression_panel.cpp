@@ -8,7 +8,6 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <cstdio>
 
 namespace mf {
 namespace {
@@ -108,20 +107,14 @@ void drawPresets(ExpressionSession& session, EditorCommands& commands, int& pres
 }
 
 void drawCapture(PanelState& panels, EditorCommands& commands) {
-    char path[1024];
-    std::snprintf(path, sizeof path, "%s", panels.liveLinkPath.c_str());
-    ImGui::SetNextItemWidth(360);
-    if (ImGui::InputText("Live Link CSV", path, sizeof path)) panels.liveLinkPath = path;
+    inputText("Live Link CSV", panels.liveLinkPath, 360);
     ImGui::SameLine();
     if (ImGui::Button("Import")) commands.importLiveLink(panels.liveLinkPath);
     ImGui::Separator();
     ImGui::TextWrapped(
         "Pose the face with control-point edits, then store the difference from the generic face "
         "as an expression unit (the face returns to neutral and shows the unit at weight 1).");
-    char name[128];
-    std::snprintf(name, sizeof name, "%s", panels.captureName.c_str());
-    ImGui::SetNextItemWidth(200);
-    if (ImGui::InputText("name", name, sizeof name)) panels.captureName = name;
+    inputText("name", panels.captureName, 200);
     ImGui::SameLine();
     if (ImGui::Button("Capture as expression")) commands.captureExpression(panels.captureName);
     ImGui::SameLine();

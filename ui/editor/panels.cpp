@@ -5,6 +5,7 @@
 #include "core/model/feature_ids.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 
 namespace mf {
@@ -313,10 +314,7 @@ void drawFileDialog(EditorState& state, EditorCommands& commands) {
                         : action == PanelState::FileAction::SaveSurfaces ? "Save the surface model as (.zsm)"
                                                                          : "Save the curve model as (.zcm)";
     ImGui::TextUnformatted(title);
-    char buffer[1024];
-    std::snprintf(buffer, sizeof buffer, "%s", panels.filePath.c_str());
-    ImGui::SetNextItemWidth(520);
-    if (ImGui::InputText("path", buffer, sizeof buffer)) panels.filePath = buffer;
+    inputText("path", panels.filePath, 520);
     // The folder's face models, to pick from.
     std::error_code error;
     std::filesystem::path folder = std::filesystem::path(panels.filePath).parent_path();
@@ -372,6 +370,15 @@ void drawQuitDialog(EditorState& state, EditorCommands& commands) {
 }
 
 }  // namespace
+
+bool inputText(const char* label, std::string& text, float width) {
+    char buffer[1024];
+    std::snprintf(buffer, sizeof buffer, "%s", text.c_str());
+    ImGui::SetNextItemWidth(width);
+    if (!ImGui::InputText(label, buffer, sizeof buffer)) return false;
+    text = buffer;
+    return true;
+}
 
 void drawPanels(EditorState& state, EditorCommands& commands) {
     drawMenuBar(state, commands);

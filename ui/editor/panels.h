@@ -7,11 +7,16 @@
 #include "ui/editor/editor_commands.h"
 #include "ui/editor/editor_state.h"
 
+#include <string>
+
 namespace mf {
 
 // The menu bar, features tree, inspector, view options, 2D view, status bar, expressions
 // (expression_panel.cpp), the file dialog, the quit confirmation and the about box.
 void drawPanels(EditorState& state, EditorCommands& commands);
 void drawExpressionsPanel(EditorState& state, EditorCommands& commands);
+
+// A text field of `width` pixels editing `text` (up to 1,023 characters); true when it changed.
+bool inputText(const char* label, std::string& text, float width);
 
 }  // namespace mf
