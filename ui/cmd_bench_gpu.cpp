@@ -107,42 +107,25 @@ int benchGpu(CommandArgs args) {
         modelPath = MIMICFACE_GENERIC_FACE_ZSM;
     if (!modelPath.empty()) {
         auto model = readZsm(modelPath);
-        if (!model) {
-            std::fprintf(stderr, "mimicface bench gpu: %s\n", model.error().message.c_str());
-            return 1;
-        }
+        if (!model) throw Failure(model.error().message);
         surfaces = surfacesOf(*model);
         modelName = modelPath;
     } else {
         surfaces.push_back(benchmarkSurface());
     }
     auto context = Context::create({false, device, true});
-    if (!context) {
-        std::fprintf(stderr, "mimicface bench gpu: %s\n", context.error().message.c_str());
-        return 1;
-    }
+    if (!context) throw Failure(context.error().message);
     Context& c = **context;
-    auto editorScene = benchScene(c, surfaces, kEditorSamples);
-    if (!editorScene) {
-        std::fprintf(stderr, "mimicface bench gpu: %s\n", editorScene.error().message.c_str());
-        return 1;
-    }
-    auto renderScene = benchScene(c, surfaces, kRenderSamples);
-    if (!renderScene) {
-        std::fprintf(stderr, "mimicface bench gpu: %s\n", renderScene.error().message.c_str());
-        return 1;
-    }
-    Scene& scene = *editorScene->scene;
+    BenchScene editorScene = take(benchScene(c, surfaces, kEditorSamples));
+    BenchScene renderScene = take(benchScene(c, surfaces, kRenderSamples));
+    Scene& scene = *editorScene.scene;
     // The editor's adaptive grid for this view, chosen afresh (no grid in use to keep).
     const auto [lo, hi] = controlPointBounds(std::span<const Surface<double>>(surfaces));
-    const float pixels = pixelsPerUnit(editorScene->view.camera, glm::vec3((lo + hi) * 0.5), 720.0f);
+    const float pixels = pixelsPerUnit(editorScene.view.camera, glm::vec3((lo + hi) * 0.5), 720.0f);
     const int defaultGrid = scene.adaptiveComputeGrid(pixels, kDefaultComputeEdgePixels);
 
     // Compute against CPU on the same points (the compute grid's).
-    if (Status s = scene.setComputeGrid(kGrid); !s) {
-        std::fprintf(stderr, "mimicface bench gpu: %s\n", s.message().c_str());
-        return 1;
-    }
+    check(scene.setComputeGrid(kGrid));
     const double points = scene.computeVertexCount();
     const Timing gpuTime = measure([&] {
         scene.reevaluateAll();
@@ -162,7 +145,7 @@ int benchGpu(CommandArgs args) {
     });
 
     // Edit to result: one control point moved, uploaded, and the editing grid re-evaluated.
-    (void)scene.setComputeGrid(kEditGrid);
+    check(scene.setComputeGrid(kEditGrid));
     std::vector<Vec4<double>> edited = {surfaces[0].controlPoints[surfaces[0].controlPoints.size() / 2]};
     const Timing editTime = measure([&] {
         edited[0].z += 1e-3 * edited[0].w;
@@ -172,28 +155,21 @@ int benchGpu(CommandArgs args) {
     });
 
     std::vector<RenderFigure> frames;
-    Status status;
     auto add = [&](Result<std::vector<RenderFigure>> figures) {
-        if (!figures) status = figures.error();
-        if (figures)
-            for (RenderFigure& f : *figures) frames.push_back(std::move(f));
+        for (RenderFigure& f : take(std::move(figures))) frames.push_back(std::move(f));
     };
-    for (BenchScene* b : {&*editorScene, &*renderScene}) {  // the floor: a frame that clears (and resolves)
+    for (BenchScene* b : {&editorScene, &renderScene}) {  // the floor: a frame that clears (and resolves)
         SceneView empty = b->view;
         empty.drawSurfaces = false;
         empty.path = SurfacePath::Tessellation;  // nothing to evaluate either
         frames.push_back(timeFrames(*b, empty, "empty", 0, false));
     }
-    for (int level : {4, 8, 16, 32, 0}) frames.push_back(benchTessellation(*editorScene, level));
+    for (int level : {4, 8, 16, 32, 0}) frames.push_back(benchTessellation(editorScene, level));
     std::vector<int> grids = {17, 25, 33, 65};
     if (std::find(grids.begin(), grids.end(), defaultGrid) == grids.end()) grids.push_back(defaultGrid);
     std::sort(grids.begin(), grids.end());
-    for (int grid : grids) add(benchCompute(*editorScene, grid));
-    add(benchCompute(*renderScene, defaultGrid));
-    if (!status) {
-        std::fprintf(stderr, "mimicface bench gpu: %s\n", status.message().c_str());
-        return 1;
-    }
+    for (int grid : grids) add(benchCompute(editorScene, grid));
+    add(benchCompute(renderScene, defaultGrid));
 
     if (json) {
         JsonWriter out;

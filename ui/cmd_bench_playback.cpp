@@ -56,10 +56,6 @@ void drawFrame(PlaybackScene& p) {
     p.scene->finish();
 }
 
-int fail(const std::string& message) {
-    std::fprintf(stderr, "mimicface bench playback: %s\n", message.c_str());
-    return 1;
-}
 
 }  // namespace
 
@@ -85,27 +81,24 @@ int benchPlayback(CommandArgs args) {
     if (capturePath.empty()) capturePath = (assetsDir() / "samples" / "livelink_all_blendshapes_sweep.csv").string();
 
     auto model = readZsm(modelPath);
-    if (!model) return fail(model.error().message);
+    if (!model) throw Failure(model.error().message);
     auto set = readExpressions(expressionFile, *model);
-    if (!set) return fail(set.error().message);
+    if (!set) throw Failure(set.error().message);
     auto capture = readLiveLinkCsv(capturePath);
-    if (!capture) return fail(capture.error().message);
+    if (!capture) throw Failure(capture.error().message);
     const Timeline& timeline = capture->timeline;
     const TimelineBinding binding = TimelineBinding::bind(timeline, *set);
     const double frameStep = 1.0 / capture->frameRate;
     const double duration = timeline.duration();
 
     auto context = Context::create({false, device, true});
-    if (!context) return fail(context.error().message);
+    if (!context) throw Failure(context.error().message);
     Context& c = **context;
     const std::vector<Surface<double>> surfaces = surfacesOf(*model);
     const std::vector<DeltaNet> deltas = concatenatedDeltas(*set);
-    auto player = playbackScene(c, surfaces, deltas, 1);  // one sample per pixel, as the editor's window
-    if (!player) return fail(player.error().message);
-    auto still = playbackScene(c, surfaces, {}, 1);
-    if (!still) return fail(still.error().message);
-    auto msaaPlayer = playbackScene(c, surfaces, deltas, 4);
-    if (!msaaPlayer) return fail(msaaPlayer.error().message);
+    PlaybackScene player = take(playbackScene(c, surfaces, deltas, 1));  // one sample per pixel, as the editor's window
+    PlaybackScene still = take(playbackScene(c, surfaces, {}, 1));
+    PlaybackScene msaaPlayer = take(playbackScene(c, surfaces, deltas, 4));
 
     // CPU per frame: the timeline for every unit, then the weights into the blender's buffer.
     std::vector<double> weights(set->units.size());
@@ -122,7 +115,7 @@ int benchPlayback(CommandArgs args) {
     const Timing evaluateUpload = measure([&] {
         for (int k = 0; k < kBatch; ++k) {
             (void)binding.evaluate(timeline, nextTime(), EndMode::Loop, weights);
-            (void)player->scene->setWeights(weights);
+            (void)player.scene->setWeights(weights);
         }
     });
     // GPU frames: playing the capture (without and with MSAA), and the neutral face with no morph
@@ -137,12 +130,12 @@ int benchPlayback(CommandArgs args) {
             },
             2.0);
     };
-    const Timing frame = play(*player), msaaFrame = play(*msaaPlayer);
-    if (!status) return fail(status.message());
+    const Timing frame = play(player), msaaFrame = play(msaaPlayer);
+    if (!status) throw Failure(status.message());
     const Timing neutral = measure(
         [&] {
-            still->scene->reevaluateAll();
-            drawFrame(*still);
+            still.scene->reevaluateAll();
+            drawFrame(still);
         },
         2.0);
     // The blend's worst case: every unit at a non-zero weight, changing in every frame (a capture
@@ -152,8 +145,8 @@ int benchPlayback(CommandArgs args) {
     const Timing allUnits = measure(
         [&] {
             half = !half;
-            (void)player->scene->setWeights(half ? allHalf : allNearHalf);
-            drawFrame(*player);
+            (void)player.scene->setWeights(half ? allHalf : allNearHalf);
+            drawFrame(player);
         },
         2.0);
 
@@ -169,7 +162,7 @@ int benchPlayback(CommandArgs args) {
         out.key("units").value(static_cast<int>(set->units.size())).key("tracks").value(timeline.trackCount());
         out.key("animated_tracks").value(active).key("capture_frames").value(capture->frames);
         out.key("width").value(1280).key("height").value(720).key("path").value("compute");
-        out.key("grid").value(player->scene->computeGrid()).key("samples").value(1);
+        out.key("grid").value(player.scene->computeGrid()).key("samples").value(1);
         out.key("playback_fps").value(1.0 / frame.medianSeconds).key("frame_ms").value(frameMs);
         out.key("frame_best_ms").value(frame.bestSeconds * 1e3).key("neutral_frame_ms").value(neutralMs);
         out.key("msaa4_playback_fps").value(1.0 / msaaFrame.medianSeconds);
@@ -184,8 +177,8 @@ int benchPlayback(CommandArgs args) {
     std::printf("bench playback on %s: %zu units, capture %s (%d frames, %d animated tracks)\n", c.deviceName().c_str(),
                 set->units.size(), capturePath.c_str(), capture->frames, active);
     std::printf("  playback            %7.1f fps (%.2f ms per frame, best %.2f; 1280x720, compute %d x %d, 1 sample)\n",
-                1.0 / frame.medianSeconds, frameMs, frame.bestSeconds * 1e3, player->scene->computeGrid(),
-                player->scene->computeGrid());
+                1.0 / frame.medianSeconds, frameMs, frame.bestSeconds * 1e3, player.scene->computeGrid(),
+                player.scene->computeGrid());
     std::printf("  with MSAA 4x        %7.1f fps (%.2f ms per frame)\n", 1.0 / msaaFrame.medianSeconds,
                 msaaFrame.medianSeconds * 1e3);
     std::printf("  neutral, no morphs  %7.1f fps (%.2f ms per frame)\n", 1.0 / neutral.medianSeconds, neutralMs);
