@@ -56,10 +56,13 @@ void FramePacer::noteFinished(uint64_t number) {
     nextFinished_ = (nextFinished_ + 1) % finishedTimes_.size();
 }
 
-void FramePacer::waitForSlot(Frame& frame) {
+bool FramePacer::collect(Frame& frame, bool block) {
     if (frame.number > finished_) {
         const VkFence fence = frame.done.get();
-        vk::check(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+        if (block)
+            vk::check(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+        else if (vkGetFenceStatus(context_.device(), fence) != VK_SUCCESS)
+            return false;
         noteFinished(frame.number);
     }
     if (frame.statisticsPending) {
@@ -69,11 +72,23 @@ void FramePacer::waitForSlot(Frame& frame) {
             statistics_ = {counts[0], counts[1]};
         frame.statisticsPending = false;
     }
+    return true;
+}
+
+std::vector<FramePacer::Frame*> FramePacer::oldestFirst() {
+    std::vector<Frame*> slots;
+    for (Frame& frame : frames_) slots.push_back(&frame);
+    std::sort(slots.begin(), slots.end(), [](const Frame* a, const Frame* b) { return a->number < b->number; });
+    return slots;
 }
 
 FramePacer::Frame& FramePacer::begin() {
+    // What has finished by now, without waiting (fresher statistics and finish times), then the
+    // slot's own previous frame, waiting.
+    for (Frame* done : oldestFirst())
+        if (!collect(*done, false)) break;
     Frame& frame = frames_[static_cast<size_t>(next_)];
-    waitForSlot(frame);
+    collect(frame, true);
     deletions_.release(finished_);
     vk::check(vkResetCommandPool(context_.device(), frame.pool.get(), 0), "vkResetCommandPool");
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
@@ -106,12 +121,9 @@ void FramePacer::submit(VkSemaphore wait, VkPipelineStageFlags waitStage, VkSema
 
 void FramePacer::wait(uint64_t number) {
     // Oldest first, so that the statistics kept are those of the latest frame waited for.
-    std::vector<Frame*> slots;
-    for (Frame& frame : frames_) slots.push_back(&frame);
-    std::sort(slots.begin(), slots.end(), [](const Frame* a, const Frame* b) { return a->number < b->number; });
     const uint64_t upTo = std::max(number, finished_);
-    for (Frame* frame : slots)
-        if (frame->number <= upTo) waitForSlot(*frame);
+    for (Frame* frame : oldestFirst())
+        if (frame->number <= upTo) collect(*frame, true);
     deletions_.release(finished_);
 }
 

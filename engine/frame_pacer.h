@@ -75,7 +75,10 @@ public:
     std::optional<Clock::time_point> finishedAt(uint64_t number) const;
 
 private:
-    void waitForSlot(Frame& frame);
+    // Notes a frame that has finished (waiting for it when `block`) and reads its statistics;
+    // false when it has not finished.
+    bool collect(Frame& frame, bool block);
+    std::vector<Frame*> oldestFirst();
     void noteFinished(uint64_t number);
 
     Context& context_;

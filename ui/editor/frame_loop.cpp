@@ -64,10 +64,22 @@ FrameLoop::FrameLoop(GLFWwindow* window) : window_(window) {
     glfwSetWindowIconifyCallback(window, [](GLFWwindow* w, int) {
         if (FrameLoop* loop = loopOf(w)) loop->input();
     });
+    glfwSetWindowCloseCallback(window, [](GLFWwindow* w) {  // the editor may ask about unsaved changes
+        if (FrameLoop* loop = loopOf(w)) loop->input();
+    });
 }
 
 FrameLoop::~FrameLoop() {
     glfwSetWindowUserPointer(window_, nullptr);
+}
+
+void FrameLoop::input() {
+    lastInput_ = std::chrono::steady_clock::now();
+    owe(kFramesAfterInput);
+}
+
+bool FrameLoop::frameDue(bool continuous) const {
+    return continuous || owed_ > 0 || settling() || heldDown();
 }
 
 void FrameLoop::waitForEvents(bool continuous) {

@@ -1,14 +1,16 @@
 #pragma once
 // When the editor draws: a frame only when something changed, so that an editor left alone
 // sleeps in the window system's event wait and uses no CPU. Any input event (mouse, wheel, keys,
-// text, focus, the pointer entering or leaving, resize, expose, iconify) owes a few frames, which
-// let Dear ImGui settle (a hovered button lights up, a window that sizes itself to its content,
-// a click's press and release); anything else that changes what is drawn asks for frames with
-// requestFrames, from any thread. Some states draw every frame: playback, a running script, and a
+// text, focus, the pointer entering or leaving, resize, expose, iconify, close) is followed by
+// frames for as long as Dear ImGui needs to settle: at least four (a popup that sizes itself to
+// its content shows on the fourth) and a quarter of a second (a modal dialog's background dims
+// over a sixth); anything else that changes what is drawn asks with requestFrames, from any
+// thread. Some states draw every frame: playback, a running script, and a
 // held mouse button or key (a drag, an orbit, a step button or an arrow key held down).
 
 #include <atomic>
 #include <bitset>
+#include <chrono>
 
 struct GLFWwindow;
 
@@ -16,7 +18,8 @@ namespace mf {
 
 class FrameLoop {
 public:
-    static constexpr int kFramesAfterInput = 3;
+    static constexpr int kFramesAfterInput = 4;
+    static constexpr std::chrono::milliseconds kSettleAfterInput{250};
 
     // Installs the window's input callbacks; ImGui's GLFW backend, initialised after, chains them.
     explicit FrameLoop(GLFWwindow* window);
@@ -27,19 +30,21 @@ public:
     // Processes the window's events; sleeps until one comes unless a frame is due (continuous:
     // the caller draws every frame).
     void waitForEvents(bool continuous);
-    bool frameDue(bool continuous) const { return continuous || heldDown() || owed_ > 0; }
+    bool frameDue(bool continuous) const;
     void frameDrawn();
     // At least `count` more frames; wakes the event wait (safe from any thread).
     void requestFrames(int count = 1);
 
 private:
     void owe(int count);  // at least `count` frames
-    void input() { owe(kFramesAfterInput); }
+    void input();
     bool heldDown() const;  // a mouse button or a key other than a modifier
+    bool settling() const { return std::chrono::steady_clock::now() - lastInput_ < kSettleAfterInput; }
 
     GLFWwindow* window_;
     std::atomic<int> owed_{kFramesAfterInput};  // the first frames show the window
-    std::bitset<512> keysDown_;                 // GLFW key codes < 512, modifiers excluded
+    std::chrono::steady_clock::time_point lastInput_ = std::chrono::steady_clock::now();
+    std::bitset<512> keysDown_;  // GLFW key codes < 512, modifiers excluded
 };
 
 }  // namespace mf

@@ -1,5 +1,5 @@
-// The editor draws only when something changed: left alone it draws the few frames that show its
-// window, input draws, and playback draws frame after frame (run under Xvfb by the idle probe,
+// The editor draws only when something changed: left alone it draws the frames that show its
+// window and no more, input draws, and playback draws frame after frame (run under Xvfb by the idle probe,
 // which closes the window as a user does).
 
 #include "tests/ui/editor/editor_run.h"
@@ -10,20 +10,19 @@ using namespace mf::test;
 
 TEST_CASE("left alone the editor draws a few frames, and pointer motion over it draws", "[editor][xvfb][idle]") {
     const auto dir = editorScratch("idle");
-    const EditorRun idle = runIdleEditor(dir / "face.zsm", 5.0, false);
-    INFO(idle.output);
-    REQUIRE(idle.exitCode == 0);
-    const long long idleFrames = statsField(dir / "stats.json", "frames_drawn");
-    CHECK(idleFrames > 0);
-    // Its start: a frame or three per event of the window showing (expose, focus, size). Drawing in
-    // a loop it would draw a frame every 20 to 130 ms on lavapipe (by the machine's load) for 7 s.
-    CHECK(idleFrames <= 12);
-
-    const EditorRun moved = runIdleEditor(dir / "face.zsm", 1.0, true);
-    INFO(moved.output);
-    REQUIRE(moved.exitCode == 0);
-    // 21 pointer moves 50 ms apart, each owing the frames that show it.
-    CHECK(statsField(dir / "stats.json", "frames_drawn") >= idleFrames + 5);
+    auto framesDrawn = [&](double idleSeconds, bool move) {
+        const EditorRun run = runIdleEditor(dir / "face.zsm", idleSeconds, move);
+        INFO(run.output);
+        REQUIRE(run.exitCode == 0);
+        return statsField(dir / "stats.json", "frames_drawn");
+    };
+    // The frames that show the window (a few per event of its start: expose, focus, size), however
+    // long it idles after: drawing in a loop, 4 s more would be tens of frames on lavapipe.
+    const long long shortIdle = framesDrawn(1.0, false), longIdle = framesDrawn(5.0, false);
+    CHECK(shortIdle > 0);
+    CHECK(longIdle <= shortIdle + 2);
+    // 21 pointer moves 50 ms apart, each followed by the frames that show it.
+    CHECK(framesDrawn(1.0, true) >= shortIdle + 5);
 }
 
 TEST_CASE("playback draws frame after frame while the editor is otherwise idle", "[editor][xvfb][idle]") {

@@ -1,8 +1,8 @@
 // The editor window under Xvfb: drag, save, undo, mirror, screenshot (issue 5's testability list).
 
 #include "core/edit/face_document.h"
-#include "core/io/zsm.h"
 #include "core/util/atomic_file.h"
+#include "core/io/zsm.h"
 #include "tests/ui/editor/editor_run.h"
 
 #include <catch2/catch.hpp>
@@ -179,8 +179,7 @@ TEST_CASE("the compute path's adaptive grid is re-planned finer when the camera 
     REQUIRE(run.exitCode == 0);
     std::vector<int> grids;
     const std::regex planned("compute grid ([0-9]+) \\(");
-    for (auto it = std::sregex_iterator(run.output.begin(), run.output.end(), planned); it != std::sregex_iterator();
-         ++it)
+    for (auto it = std::sregex_iterator(run.output.begin(), run.output.end(), planned); it != std::sregex_iterator(); ++it)
         grids.push_back(std::stoi((*it)[1]));
     REQUIRE(grids.size() == 2);
     CHECK(grids[0] == 17);  // about 10 px between samples at the framed default view (1280 x 720)
