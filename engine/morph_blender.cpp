@@ -55,14 +55,16 @@ Result<std::unique_ptr<MorphBlender>> MorphBlender::create(Context& context, Gpu
         Buffer(context, packed.size() * sizeof(glm::vec4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::GpuOnly);
     b->deltas_.upload(0, std::as_bytes(std::span(packed)));
     const std::vector<uint32_t> masks = blockTargetMasks(packed, count, deltas.size());
-    b->masks_ = Buffer(context, masks.size() * sizeof(uint32_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::GpuOnly);
+    b->masks_ =
+        Buffer(context, masks.size() * sizeof(uint32_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::GpuOnly);
     b->masks_.upload(0, std::as_bytes(std::span(masks)));
     b->setLayout_ = createStorageSetLayout(device, 5, VK_SHADER_STAGE_COMPUTE_BIT);
     const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 5};
     const std::vector<double> zeros(deltas.size(), 0.0);
     for (int slot = 0; slot < std::max(frameSlots, 1); ++slot) {
         Slot& s = b->slots_.emplace_back();
-        s.weights = Buffer(context, deltas.size() * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Upload);
+        s.weights =
+            Buffer(context, deltas.size() * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Upload);
         s.set = allocateDescriptorSet(device, b->setLayout_.get(), std::span(&poolSize, 1));
         const Buffer* buffers[5] = {&model.baseControlPoints(), &b->deltas_, &s.weights, &model.controlPoints(),
                                     &b->masks_};

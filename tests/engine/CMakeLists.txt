@@ -22,7 +22,7 @@ target_link_libraries(engine_tests PRIVATE mimicface_engine mimicface_io Catch2:
 target_compile_definitions(engine_tests PRIVATE MIMICFACE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 catch_discover_tests(engine_tests PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
 
-# Expression playback on the GPU (issue 7): the scene posed by its morph targets, GPU/CPU parity of expressed faces.
+# Expression playback on the GPU: the scene posed by its morph targets, GPU/CPU parity of expressed faces.
 add_executable(anim_engine_tests gpu_test_context.cpp parity.cpp test_scene_playback.cpp test_expressed_parity.cpp)
 target_include_directories(anim_engine_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(anim_engine_tests PRIVATE mimicface_engine mimicface_anim Catch2::Catch2WithMain)
