@@ -1,12 +1,12 @@
 // mimicface play: a Live Link Face capture rendered headless to PNG frames (and a video with
-// ffmpeg), the expression units blended on the GPU (engine/headless_player.h).
+// ffmpeg), the expression units blended on the GPU as the scene's morph targets (engine/scene.h).
 
 #include "core/io/expression_file.h"
 #include "core/anim/livelink_csv.h"
 #include "core/io/png_writer.h"
 #include "core/io/zsm.h"
 #include "core/model/expression_pose.h"
-#include "engine/headless_player.h"
+#include "engine/scene.h"
 #include "ui/cli/args.h"
 #include "ui/commands.h"
 
@@ -54,6 +54,12 @@ std::string shellQuote(const std::string& s) {
     return out + "'";
 }
 
+// What the options ask for: the frames' size, camera and tessellation.
+struct PlayerSettings {
+    int width = 1280, height = 720;
+    View view = View::Front;
+    Tessellation tessellation{0, 16.0f, 64};  // adaptive, 16 px edges
+};
 
 }  // namespace
 
@@ -81,7 +87,6 @@ int runPlay(CommandArgs args) {
     if (auto exit = parser.parse(args)) return *exit;
 
     PlayerSettings settings;
-    settings.computeGrid = 0;  // offline frames: the tessellation path, exact to the pixel at any size
     double fps = 0, start = 0, end = -1;
     if (outDir.empty()) throw UsageError("--out DIR is required");
     std::tie(settings.width, settings.height) = parseSize(size);
@@ -126,8 +131,15 @@ int runPlay(CommandArgs args) {
     if (!context) throw Failure(context.error().message);
     std::printf("device: %s\n", (*context)->deviceName().c_str());
     const std::vector<Surface<double>> surfaces = surfacesOf(*model);
-    auto player = HeadlessPlayer::create(**context, surfaces, concatenatedDeltas(*set), settings);
-    if (!player) throw Failure(player.error().message);
+    auto scene = take(Scene::createOffscreen(**context, settings.width, settings.height, 4));
+    check(scene->setSurfaces(surfaces));
+    check(scene->setMorphTargets(concatenatedDeltas(*set)));
+    SceneView shown;  // the camera frames the neutral face once, so that it does not move as it expresses
+    shown.camera = scene->framing(settings.view);
+    shown.path = SurfacePath::Tessellation;  // offline frames: exact to the pixel at any size
+    shown.tessellation = settings.tessellation;
+    FrameRequest readBack;
+    readBack.readPixels = true;
 
     std::error_code ec;
     std::filesystem::create_directories(outDir, ec);
@@ -136,13 +148,12 @@ int runPlay(CommandArgs args) {
     for (int k = 0; k < frames; ++k) {
         const double t = start + k / fps;
         if (Status s = binding.evaluate(timeline, t, EndMode::Clamp, weights); !s) throw Failure(s.message());
-        if (Status s = (*player)->setWeights(weights); !s) throw Failure(s.message());
-        auto image = (*player)->render();
-        if (!image) throw Failure(image.error().message);
+        check(scene->setWeights(weights));
+        const RenderedImage image = take(scene->renderFrame(shown, readBack)).image;
         char name[32];
         std::snprintf(name, sizeof name, "frame_%05d.png", k);
         const std::string path = (std::filesystem::path(outDir) / name).string();
-        if (Status s = writePng(path, image->width, image->height, image->rgba); !s) throw Failure(s.message());
+        if (Status s = writePng(path, image.width, image.height, image.rgba); !s) throw Failure(s.message());
     }
     std::printf("wrote %d frames (%dx%d, %g fps, %.3f s to %.3f s) to %s\n", frames, settings.width, settings.height,
                 fps, start, start + (frames - 1) / fps, outDir.c_str());
