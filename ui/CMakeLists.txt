@@ -46,6 +46,7 @@ add_library(mimicface_editor STATIC
   editor/orbit_camera.cpp
   editor/panels.cpp
   editor/scene_overlay.cpp
+  editor/shape_panel.cpp
   editor/view_settings.cpp
   editor/viewport.cpp
 )

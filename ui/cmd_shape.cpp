@@ -2,9 +2,7 @@
 // (core/model/identity_space.h): identity weights set, proportions changed at the least prior cost,
 // or weights drawn at random; written as ZSM (and the ZCM beside it).
 
-#include "core/edit/edit_history.h"
-#include "core/edit/identity_edit.h"
-#include "core/edit/shape_space.h"
+#include "core/edit/shape_editor.h"
 #include "ui/cli/args.h"
 #include "ui/cli/json.h"
 #include "ui/commands.h"
@@ -56,18 +54,6 @@ std::vector<std::pair<int, double>> parseProportionChanges(const std::string& te
         start = comma + 1;
     }
     return out;
-}
-
-// The face of `document` moved by the identity weights' change, as one edit of every logical point.
-void moveByIdentity(EditHistory& history, const IdentityDisplacer& displacer, std::span<const double> change) {
-    const FaceDocument& document = history.document();
-    const std::vector<glm::dvec3> delta = displacer.displacements(change);
-    std::vector<int> points;
-    std::vector<glm::dvec3> positions;
-    for (int p = 0; p < document.logicalCount(); ++p)
-        if (delta[static_cast<size_t>(p)] != glm::dvec3(0.0))
-            points.push_back(p), positions.push_back(document.position(p) + delta[static_cast<size_t>(p)]);
-    if (!points.empty()) take(history.setPositions(points, positions));
 }
 
 // Writes the document's surfaces to `out` and its curves beside it (FACE.zsm -> FACE.zcm); the
@@ -145,37 +131,18 @@ int runShape(CommandArgs args) {
                                                         : std::vector<std::pair<int, double>>{};
     FaceDocument document = take(FaceDocument::open(modelPath));
     EditHistory history(document);
-    const IdentityDisplacer displacer = take(IdentityDisplacer::create(document, space.units()));
+    ShapeEditor editor = take(ShapeEditor::create(shape, document));
 
-    const IdentitySpace::Projection before = take(space.project(*document.surfaces()));
-    const FaceProportions measuredBefore = measureFace(shape, *document.surfaces());
+    const IdentitySpace::Projection before = editor.projection(document);
+    const FaceProportions measuredBefore = editor.measure(document);
     std::vector<double> w = before.weights;
     for (const auto& [mode, weight] : identity) w[static_cast<size_t>(mode)] = weight;
-    // The landmarks of the face with the new weights (the units move them linearly).
-    std::vector<glm::dvec3> landmarks = measuredBefore.landmarks;
-    for (int i = 0; i < space.modes(); ++i) {
-        const double dw = w[static_cast<size_t>(i)] - before.weights[static_cast<size_t>(i)];
-        if (dw != 0)
-            for (size_t l = 0; l < landmarks.size(); ++l) landmarks[l] += dw * space.landmarkDerivatives(i)[l];
-    }
-    for (const auto& [m, delta] : proportions) {
-        const std::span<const Measurement> held =
-            follow ? std::span<const Measurement>() : std::span<const Measurement>(shape.proportions.measurements);
-        const std::vector<double> next = take(space.changeMeasurement(
-            landmarks, w, shape.proportions.measurements[static_cast<size_t>(m)], delta, held));
-        for (int i = 0; i < space.modes(); ++i) {
-            const double dw = next[static_cast<size_t>(i)] - w[static_cast<size_t>(i)];
-            if (dw != 0)
-                for (size_t l = 0; l < landmarks.size(); ++l) landmarks[l] += dw * space.landmarkDerivatives(i)[l];
-        }
-        w = next;
-    }
-    std::vector<double> change(w.size());
-    for (size_t i = 0; i < w.size(); ++i) change[i] = w[i] - before.weights[i];
-    moveByIdentity(history, displacer, change);
+    if (!identity.empty()) take(editor.setWeights(history, w));
+    for (const auto& [m, delta] : proportions) take(editor.changeProportion(history, m, delta, !follow));
+    w = editor.projection(document).weights;
     const std::vector<std::string> written = saveFace(document, out);
 
-    const FaceProportions measuredAfter = measureFace(shape, *document.surfaces());
+    const FaceProportions measuredAfter = editor.measure(document);
     const IdentitySpace::Projection after = withWeights(w, before);
     if (json) {
         JsonWriter j;
@@ -231,7 +198,7 @@ int runRandomFace(CommandArgs args) {
     const std::vector<double> w = randomIdentityWeights(static_cast<unsigned long long>(seed), sigma, space.modes());
     FaceDocument document = take(FaceDocument::open(MIMICFACE_GENERIC_FACE_ZSM));
     EditHistory history(document);
-    moveByIdentity(history, take(IdentityDisplacer::create(document, space.units())), w);
+    take(take(ShapeEditor::create(shape, document)).setWeights(history, w));
     const std::vector<std::string> written = saveFace(document, out);
     const IdentitySpace::Projection p = withWeights(w, {});
     if (json) {

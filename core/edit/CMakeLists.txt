@@ -3,6 +3,7 @@
 add_library(mimicface_edit STATIC
   changed_ranges.cpp
   identity_edit.cpp
+  shape_editor.cpp
   shape_space.cpp
   soft_selection.cpp
   face_document.cpp

@@ -274,6 +274,7 @@ Status EditHistory::beginDrag(std::span<const int> logicals) {
     if (Status s = checkIdle(); !s) return s;
     if (Status s = checkPoints(logicals); !s) return s;
     Drag drag;
+    drag.targets.assign(logicals.begin(), logicals.end());
     for (const Moved& m : moves(logicals)) {
         drag.points.push_back(m.logical);
         drag.mirrored.push_back(m.role);
@@ -306,7 +307,7 @@ Result<ChangedRanges> EditHistory::applyDrag() {
 }
 
 Result<ChangedRanges> EditHistory::updateDrag(const glm::dvec3& totalDisplacement) {
-    if (!drag_.active) return Error{"no drag in progress"};
+    if (!drag_.active || drag_.positions) return Error{"no drag in progress"};
     if (!finite(totalDisplacement)) return Error{"drag refused: the displacement must be finite"};
     const glm::dvec3 previous = drag_.displacement;
     drag_.displacement = totalDisplacement;
@@ -315,8 +316,69 @@ Result<ChangedRanges> EditHistory::updateDrag(const glm::dvec3& totalDisplacemen
     return applied;
 }
 
+Result<ChangedRanges> EditHistory::setDragRadius(double radius) {
+    SoftSelection soft = soft_;
+    soft.radius = radius;
+    if (Status s = setSoftSelection(soft); !s) return s.error();
+    if (!drag_.active || drag_.positions || !soft_.enabled) return ChangedRanges{};
+    // Back to the start, the neighbourhood of the new radius, then the drag so far again.
+    ChangedRanges ranges;
+    for (size_t k = 0; k < drag_.points.size(); ++k)
+        if (Status s = document_->setCopies(drag_.points[k], drag_.start[k], ranges); !s) return s.error();
+    Drag drag;
+    drag.active = true;
+    drag.targets = drag_.targets;
+    drag.displacement = drag_.displacement;
+    drag.weight = drag_.weight;
+    for (const Moved& m : moves(drag.targets)) {
+        drag.points.push_back(m.logical);
+        drag.mirrored.push_back(m.role);
+        drag.weights.push_back(m.weight);
+        drag.start.push_back(document_->copyValues(m.logical));
+        drag.startValue.push_back(document_->homogeneousPoint(m.logical));
+    }
+    drag.description = "drag " + points(drag.points.size());
+    drag_ = std::move(drag);
+    auto applied = applyDrag();
+    if (!applied) return applied;
+    ranges.merge(*applied);
+    return ranges;
+}
+
+Status EditHistory::beginPositionDrag(std::span<const int> logicals) {
+    if (Status s = checkIdle(); !s) return s;
+    if (Status s = checkPoints(logicals); !s) return s;
+    Drag drag;
+    drag.positions = true;
+    for (int l : logicals) {
+        drag.points.push_back(l);
+        drag.mirrored.push_back(static_cast<int>(Role::Target));
+        drag.weights.push_back(1.0);
+        drag.start.push_back(document_->copyValues(l));
+        drag.startValue.push_back(document_->homogeneousPoint(l));
+    }
+    drag.description = "shape " + points(drag.points.size());
+    drag.active = true;
+    drag_ = std::move(drag);
+    return {};
+}
+
+Result<ChangedRanges> EditHistory::updateDragPositions(std::span<const glm::dvec3> positions) {
+    if (!drag_.active || !drag_.positions) return Error{"no position drag in progress"};
+    if (positions.size() != drag_.points.size())
+        return Error{std::to_string(positions.size()) + " positions for " + points(drag_.points.size())};
+    for (const glm::dvec3& p : positions)
+        if (!finite(p)) return Error{"position refused: coordinates must be finite"};
+    ChangedRanges ranges;
+    for (size_t k = 0; k < drag_.points.size(); ++k)
+        if (Status s = document_->setLogical(drag_.points[k], homogeneous(positions[k], drag_.startValue[k].w), ranges);
+            !s)
+            return s.error();
+    return ranges;
+}
+
 Result<ChangedRanges> EditHistory::updateDragWeight(double weight) {
-    if (!drag_.active) return Error{"no drag in progress"};
+    if (!drag_.active || drag_.positions) return Error{"no drag in progress"};
     if (!std::isfinite(weight) || !(weight > 0.0))
         return Error{"weight " + formatNumber(weight) + " refused: weights must be finite and > 0"};
     drag_.weight = weight;

@@ -76,6 +76,15 @@ public:
     Status beginDrag(std::span<const int> logicals);
     Result<ChangedRanges> updateDrag(const glm::dvec3& totalDisplacement);
     Result<ChangedRanges> updateDragWeight(double weight);
+    // A soft drag's new radius: the neighbourhood found again from the targets as they were at the
+    // start, and moved by the drag so far (the wheel during a drag). Without soft selection, a drag's
+    // radius only changes the setting.
+    Result<ChangedRanges> setDragRadius(double radius);
+    // A drag that sets `logicals` to positions (a shape slider): begin records them exactly (no soft
+    // selection, no mirror partners), each update gives every one its new position, and endDrag
+    // makes it one undo step.
+    Status beginPositionDrag(std::span<const int> logicals);
+    Result<ChangedRanges> updateDragPositions(std::span<const glm::dvec3> positions);
     ChangedRanges endDrag();
     ChangedRanges cancelDrag();
     bool dragging() const { return drag_.active; }
@@ -108,6 +117,8 @@ private:
     };
     struct Drag {
         bool active = false;
+        std::vector<int> targets;   // as given to beginDrag
+        bool positions = false;     // a position drag: each point set, not moved
         std::vector<int> points;    // targets then mirror partners (and, soft, their neighbourhood)
         std::vector<int> mirrored;  // per point: its Role (edit_history.cpp)
         std::vector<double> weights;  // per point: how much of the displacement it takes

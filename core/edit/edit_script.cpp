@@ -15,7 +15,7 @@ namespace {
 
 using Kind = ControlPointRef::Kind;
 
-constexpr std::array<std::pair<std::string_view, ScriptOp>, 24> kOps = {{
+constexpr std::array<std::pair<std::string_view, ScriptOp>, 27> kOps = {{
     {"select", ScriptOp::Select},
     {"select-add", ScriptOp::SelectAdd},
     {"select-pixel", ScriptOp::SelectPixel},
@@ -29,6 +29,9 @@ constexpr std::array<std::pair<std::string_view, ScriptOp>, 24> kOps = {{
     {"soft-radius", ScriptOp::SoftRadius},
     {"soft-falloff", ScriptOp::SoftFalloff},
     {"soft-crosses-creases", ScriptOp::SoftCrossesCreases},
+    {"identity", ScriptOp::Identity},
+    {"proportion", ScriptOp::Proportion},
+    {"random-face", ScriptOp::RandomFace},
     {"undo", ScriptOp::Undo},
     {"redo", ScriptOp::Redo},
     {"save", ScriptOp::Save},
@@ -303,6 +306,25 @@ void parseCommand(LineParser& p, ScriptCommand& c) {
             break;
         case ScriptOp::Play:
             c.path = std::string(p.rest());
+            break;
+        case ScriptOp::Identity:
+            if (p.expectArguments(2, 2, "MODE W")) {
+                c.count = p.integer(1, "identity mode", 0, 999);
+                c.number = p.number(2, "W");
+            }
+            break;
+        case ScriptOp::Proportion:
+            if (!p.expectArguments(2, 3, "NAME DELTA_CM [follow]")) break;
+            c.path = std::string(p.word(1));
+            c.number = p.number(2, "DELTA_CM");
+            c.flag = p.arguments() == 3 && p.word(3) == "follow";
+            if (p.arguments() == 3 && !c.flag) p.error = "proportion: '" + std::string(p.word(3)) + "' is not follow";
+            break;
+        case ScriptOp::RandomFace:
+            if (!p.expectArguments(1, 2, "SEED [SIGMA]")) break;
+            c.count = p.integer(1, "seed", 0, 2147483647);
+            c.number = p.arguments() == 2 ? p.number(2, "SIGMA") : 1.0;
+            if (!p.failed() && !(c.number >= 0 && c.number <= 3)) p.error = "random-face: sigma is outside 0 .. 3";
             break;
     }
 }

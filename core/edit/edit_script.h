@@ -17,6 +17,9 @@
 //   soft-radius CM                  its radius, finite and > 0
 //   soft-falloff smooth|sphere|root|linear|sharp|constant
 //   soft-crosses-creases on|off     whether the falloff crosses the mouth line and eye openings
+//   identity MODE W                 an identity weight (core/edit/shape_editor.h), modes 0 .. 999
+//   proportion NAME DELTA_CM [follow]   a named measurement changed, the others held (or following)
+//   random-face SEED [SIGMA]        identity weights from N(0, SIGMA^2), SIGMA 0 .. 3 (default 1)
 //   undo | redo
 //   save [PATH]                     no PATH: both models to their paths; PATH.zsm / PATH.zcm: that
 //                                   model, whose path becomes PATH (save as)
@@ -60,6 +63,9 @@ enum class ScriptOp {
     SoftRadius,   // number
     SoftFalloff,  // path (the falloff's name)
     SoftCrossesCreases,  // flag
+    Identity,     // count (the mode), number (the weight)
+    Proportion,   // path (the measurement's name), number (the change in cm), flag (follow)
+    RandomFace,   // count (the seed), number (sigma)
     Undo,
     Redo,
     Save,        // path (may be empty)

@@ -213,6 +213,7 @@ Status FaceDocument::setLogical(int logical, const glm::dvec4& homogeneousValue,
 
 void FaceDocument::markDirty(ControlPointRef::Kind kind) {
     (kind == Kind::Surface ? surfacesDirty_ : curvesDirty_) = true;
+    ++revision_;
 }
 
 Status FaceDocument::save(ModelKind kind, const std::string& path) {

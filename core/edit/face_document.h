@@ -88,6 +88,10 @@ public:
     // Writes every copy of `logical` with one homogeneous value; same checks.
     Status setLogical(int logical, const glm::dvec4& homogeneousValue, ChangedRanges& changes);
 
+    // Counts the changes of any control point: what is derived from the models (a projection on
+    // the identity space, measurements) is stale when it differs.
+    unsigned long long revision() const { return revision_; }
+
     // Unsaved changes: per model and in all. Undoing back to the saved state still counts as a change.
     bool dirty() const { return surfacesDirty_ || curvesDirty_; }
     bool dirty(ModelKind kind) const { return kind == ModelKind::Surfaces ? surfacesDirty_ : curvesDirty_; }
@@ -113,6 +117,7 @@ private:
     MirrorMap mirror_;
     double diagonal_ = 0.0;
     bool surfacesDirty_ = false, curvesDirty_ = false;
+    unsigned long long revision_ = 0;
 };
 
 }  // namespace mf

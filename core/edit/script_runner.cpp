@@ -166,6 +166,21 @@ Status ScriptRunner::run(const ScriptCommand& c, ScriptStep& outcome) {
             history_->setMirrorEnabled(c.flag);
             view_->log(where(c) + (c.flag ? ": on" : ": off"));
             return {};
+        case ScriptOp::Identity:
+        case ScriptOp::Proportion:
+        case ScriptOp::RandomFace: {
+            ShapeEditor* shape = view_->shapeEditor();
+            if (!shape)
+                return Error{where(c) + ": " + std::string(scriptOpName(c.op)) +
+                             ": this face cannot be shaped (it needs the generic face's nets and the identity units)"};
+            if (c.op == ScriptOp::Identity) return edited(shape->setWeight(*history_, c.count, c.number), "identity");
+            if (c.op == ScriptOp::RandomFace)
+                return edited(shape->randomFace(*history_, static_cast<unsigned long long>(c.count), c.number),
+                              "random-face");
+            const int m = shape->space().proportions.findMeasurement(c.path);
+            if (m < 0) return Error{where(c) + ": proportion: unknown measurement '" + c.path + "'"};
+            return edited(shape->changeProportion(*history_, m, c.number, !c.flag), "proportion");
+        }
         case ScriptOp::Soft:
         case ScriptOp::SoftRadius:
         case ScriptOp::SoftFalloff:

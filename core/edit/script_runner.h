@@ -13,6 +13,7 @@
 
 #include "core/edit/changed_ranges.h"
 #include "core/edit/edit_history.h"
+#include "core/edit/shape_editor.h"
 #include "core/edit/edit_script.h"
 #include "core/edit/face_document.h"
 #include "core/edit/selection.h"
@@ -52,6 +53,9 @@ public:
     virtual void selectionChanged() {}
     // The soft selection's settings changed (the view may show its radius).
     virtual void softSelectionChanged() {}
+    // What shapes the face through the identity space (identity, proportion, random-face); none:
+    // those commands fail.
+    virtual ShapeEditor* shapeEditor() { return nullptr; }
     // One line per executed command, e.g. "script.txt:3: drag 20 0: moved 3 control points".
     virtual void log(const std::string& /*line*/) {}
 };

@@ -107,6 +107,7 @@ Status Editor::loadFace() {
         if (Status s = scene_->setMorphTargets(concatenatedDeltas(state_.expressions.units())); !s)
             message("expressions: " + s.message(), true);
     }
+    openShape(state_, MIMICFACE_ASSETS_DIR);
     state_.viewport.frameSelection(state_);  // nothing is selected: the whole face
     return {};
 }
@@ -187,9 +188,9 @@ Status Editor::drawFrame(bool capture) {
     if (scene_->morphTargetCount() == int(weights.size()))
         if (Status s = scene_->setWeights(weights); !s) message(s.message(), true);
     if (state_.settings.computePath && scene_->hasSurfaces()) updateComputeGrid();
-    const OverlayGeometry overlay =
-        buildOverlay(state_.document, state_.selection, state_.settings, viewport.visiblePoints(),
-                     state_.selectedSurface, state_.selectedCurve, viewport.hoveredPoint());
+    OverlayGeometry overlay = buildOverlay(state_.document, state_.selection, state_.settings, viewport.visiblePoints(),
+                                           state_.selectedSurface, state_.selectedCurve, viewport.hoveredPoint());
+    addSoftSelection(overlay, state_.document, state_.history, state_.selection);
     FrameRequest request;
     request.readPixels = capture;
     const std::optional<glm::dvec2> pick = std::exchange(depthPick_, std::nullopt);

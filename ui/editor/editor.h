@@ -58,6 +58,7 @@ public:
     void log(const std::string& line) override;
     Status setExpression(const std::string& name, double weight) override;
     Status play(const std::string& path) override;
+    ShapeEditor* shapeEditor() override { return state_.shape.editor ? &*state_.shape.editor : nullptr; }
 
     // EditorCommands: what the panels and the viewport ask for.
     void changed(const ChangedRanges& changes) override;

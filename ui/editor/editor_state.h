@@ -8,6 +8,7 @@
 #include "core/edit/edit_history.h"
 #include "core/edit/face_document.h"
 #include "core/edit/selection.h"
+#include "ui/editor/shape_panel.h"
 #include "ui/editor/view_settings.h"
 #include "ui/editor/viewport.h"
 
@@ -24,6 +25,7 @@ struct PanelState {
     bool discardChanges = false;  // the open dialog's confirmation
     std::string liveLinkPath, captureName = "myExpression";
     int presetIndex = 0;
+    float rightColumnBottom = 0;  // where the view options end: the shape panel goes below
 };
 
 // The status bar's figures, from the frames drawn.
@@ -45,6 +47,7 @@ struct EditorState {
     int selectedSurface = -1, selectedCurve = -1;  // the feature selected (-1: none)
     ViewSettings settings;
     ExpressionSession expressions;
+    ShapeState shape;
     ViewportController viewport;
     PanelState panels;
     std::string message;

@@ -1,5 +1,7 @@
 #include "ui/editor/panels.h"
 
+#include "ui/editor/shape_panel.h"
+
 #include <imgui.h>
 
 #include "core/model/feature_ids.h"
@@ -95,12 +97,32 @@ void drawMenuBar(EditorState& state, EditorCommands& commands) {
     ImGui::EndMainMenuBar();
 }
 
+// Soft selection (O toggles it; PageUp/PageDown and the wheel while dragging change the radius).
+void drawSoftSelection(EditorState& state) {
+    SoftSelection soft = state.history.softSelection();
+    bool changed = ImGui::Checkbox("Soft selection (O)", &soft.enabled);
+    if (!soft.enabled) {
+        if (changed) (void)state.history.setSoftSelection(soft);
+        return;
+    }
+    changed |= ImGui::InputDouble("Radius cm", &soft.radius, 0.1, 1.0, "%.2f");
+    soft.radius = std::max(soft.radius, 0.05);
+    int falloff = static_cast<int>(soft.falloff);
+    const char* names[std::size(kFalloffs)];
+    for (size_t k = 0; k < std::size(kFalloffs); ++k) names[k] = falloffName(kFalloffs[k]);
+    if (ImGui::Combo("Falloff", &falloff, names, int(std::size(names)))) changed = true;
+    soft.falloff = kFalloffs[size_t(falloff)];
+    changed |= ImGui::Checkbox("Cross the mouth line and eye openings", &soft.crossesCreases);
+    if (changed) (void)state.history.setSoftSelection(soft);
+}
+
 void drawInspectorPanel(EditorState& state, EditorCommands& commands) {
     ImGui::TextUnformatted("Inspector");
     ImGui::Separator();
     const SelectedPoint* active = state.selection.active();
     if (!active) {
         ImGui::TextDisabled("Click a control point to edit it.");
+        drawSoftSelection(state);
         return;
     }
     ImGui::Text("%s", describe(active->ref).c_str());
@@ -126,6 +148,7 @@ void drawInspectorPanel(EditorState& state, EditorCommands& commands) {
     }
     if (ImGui::Button("Reset point to generic"))
         report(commands, state.history.resetToGeneric(state.selection.logicalPoints()));
+    drawSoftSelection(state);
 }
 
 void drawFeaturesPanel(EditorState& state, EditorCommands& commands) {
@@ -217,6 +240,7 @@ void drawViewPanel(EditorState& state) {
         ImGui::ColorEdit3("Net", &s.netColour.x);
         ImGui::ColorEdit3("Points", &s.pointColour.x);
     }
+    state.panels.rightColumnBottom = ImGui::GetWindowPos().y + ImGui::GetWindowSize().y;
     ImGui::End();
 }
 
@@ -386,6 +410,7 @@ void drawPanels(EditorState& state, EditorCommands& commands) {
     drawViewPanel(state);
     drawStatusBar(state);
     drawExpressionsPanel(state, commands);
+    drawShapePanel(state, commands);
     if (state.settings.showInset) drawInset(state);
     drawFileDialog(state, commands);
     drawQuitDialog(state, commands);
@@ -398,6 +423,7 @@ void drawPanels(EditorState& state, EditorCommands& commands) {
         ImGui::TextUnformatted("Mouse: left click/drag points, drag empty space to box-select, shift adds;");
         ImGui::TextUnformatted("right drag orbits, middle or shift+right drag pans, wheel zooms, shift+wheel weights.");
         ImGui::TextUnformatted("Keys: 1-5 views, F frame, M mirror, X/Y/Z held: axis, [ ] weight, Ctrl+Z/Y undo/redo.");
+        ImGui::TextUnformatted("O soft selection, PageUp/PageDown (or the wheel while dragging) its radius.");
         if (ImGui::Button("Close")) ImGui::CloseCurrentPopup();
         ImGui::EndPopup();
     }

@@ -6,6 +6,8 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 namespace mf {
 namespace {
@@ -82,6 +84,39 @@ OverlayGeometry buildOverlay(const FaceDocument& document, const Selection& sele
     if (hoveredPoint >= 0 && !selection.containsLogical(hoveredPoint))
         g.points.push_back({glm::vec3(document.position(hoveredPoint)), kHoverColour});
     return g;
+}
+
+void addSoftSelection(OverlayGeometry& overlay, const FaceDocument& document, const EditHistory& history,
+                      const Selection& selection) {
+    const SoftSelection& soft = history.softSelection();
+    const SelectedPoint* active = selection.active();
+    if (!soft.enabled || !active) return;
+    for (const auto& [l, weight] : history.movedPoints(selection.logicalPoints()))
+        if (weight < 1.0) {
+            const glm::vec3 colour = glm::mix(glm::vec3(0.3f, 0.3f, 0.9f), glm::vec3(1.0f, 0.45f, 0.0f), float(weight));
+            overlay.points.push_back({glm::vec3(document.position(l)), pack(colour)});
+        }
+    // The circle's plane: the control net's normal at the active point's first surface copy.
+    for (const ControlPointRef& ref : document.copies(active->logical)) {
+        if (ref.kind != ControlPointRef::Kind::Surface) continue;
+        const Surface<double>& s = document.surfaces()->features[size_t(ref.feature)].surface;
+        const auto at = [&](int i, int j) {
+            return cartesian(s.at(std::clamp(i, 0, s.rows - 1), std::clamp(j, 0, s.cols - 1)));
+        };
+        const glm::dvec3 du = at(ref.row + 1, ref.col) - at(ref.row - 1, ref.col);
+        const glm::dvec3 dv = at(ref.row, ref.col + 1) - at(ref.row, ref.col - 1);
+        const glm::dvec3 normal = glm::cross(du, dv);
+        if (!(glm::length(normal) > 0) || !(glm::length(du) > 0)) return;
+        const glm::dvec3 a = glm::normalize(du), b = glm::normalize(glm::cross(normal, du));
+        const glm::dvec3 centre = document.position(active->logical);
+        constexpr int kSegments = 48;
+        for (int k = 0; k < kSegments; ++k) {
+            const double t0 = 2 * std::numbers::pi * k / kSegments, t1 = 2 * std::numbers::pi * (k + 1) / kSegments;
+            addLine(overlay.lines, centre + soft.radius * (std::cos(t0) * a + std::sin(t0) * b),
+                    centre + soft.radius * (std::cos(t1) * a + std::sin(t1) * b), packColour(1.0f, 0.45f, 0.0f));
+        }
+        return;
+    }
 }
 
 SceneView editorSceneView(const ViewSettings& settings, const ViewportController& viewport, int highlightSurface,

@@ -20,6 +20,7 @@ namespace {
 constexpr float kOrbitDegreesPerPixel = 0.3f;
 constexpr double kDragThresholdPixels = 3.0;
 constexpr int kSurfacePickSamples = 24;  // per direction, for the nearest surface to a picked point
+constexpr double kRadiusStep = 1.1;      // the soft selection radius per wheel notch or key press
 
 View engineView(StandardView view) {
     switch (view) {
@@ -130,6 +131,10 @@ void ViewportController::dragInput(EditorState& state, EditorCommands& commands,
     }
     if (const AxisConstraint axis = axisFromKeys(io); axis != drag_->axis())
         if (auto changes = drag_->setAxis(axis)) commands.changed(*changes);
+    // The soft selection's radius: the wheel, and PageUp/PageDown, while dragging.
+    if (io.MouseWheel != 0.0f) scaleSoftRadius(state, commands, std::pow(kRadiusStep, double(io.MouseWheel)));
+    if (ImGui::IsKeyPressed(GLFW_KEY_PAGE_UP)) scaleSoftRadius(state, commands, kRadiusStep);
+    if (ImGui::IsKeyPressed(GLFW_KEY_PAGE_DOWN)) scaleSoftRadius(state, commands, 1 / kRadiusStep);
     report(commands, drag_->moveTo(cursor));
     if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
         commands.changed(drag_->end());
@@ -238,6 +243,13 @@ void ViewportController::selectSurfaceAt(EditorState& state, EditorCommands& com
                      document.surfaces()->features[size_t(state.selectedSurface)].description);
 }
 
+void ViewportController::scaleSoftRadius(EditorState& state, EditorCommands& commands, double factor) const {
+    const double radius = state.history.softSelection().radius * factor;
+    report(commands, state.history.setDragRadius(radius));
+    commands.message("soft selection radius " + std::to_string(state.history.softSelection().radius).substr(0, 5) +
+                     " cm");
+}
+
 void ViewportController::adjustWeight(EditorState& state, EditorCommands& commands, int logical, double factor) const {
     const double weight = state.document.weight(logical) * factor;
     const int points[1] = {logical};
@@ -299,6 +311,14 @@ void ViewportController::handleShortcuts(EditorState& state, EditorCommands& com
         if (pressed(v.key)) setView(state, v.view);
     if (pressed(GLFW_KEY_F)) frameSelection(state);
     if (pressed(GLFW_KEY_M)) state.history.setMirrorEnabled(!state.history.mirrorEnabled());
+    if (pressed(GLFW_KEY_O)) {
+        SoftSelection soft = state.history.softSelection();
+        soft.enabled = !soft.enabled;
+        (void)state.history.setSoftSelection(soft);
+        commands.message(soft.enabled ? "soft selection on" : "soft selection off");
+    }
+    if (pressed(GLFW_KEY_PAGE_UP) || pressed(GLFW_KEY_PAGE_DOWN))
+        scaleSoftRadius(state, commands, pressed(GLFW_KEY_PAGE_UP) ? kRadiusStep : 1 / kRadiusStep);
     if (pressed(GLFW_KEY_ESCAPE)) state.selection.clear(), state.selectedSurface = state.selectedCurve = -1;
     const float step = io.KeyShift ? 1.0f : 5.0f;
     if (io.KeyShift) {

@@ -63,6 +63,8 @@ private:
     glm::mat4 modelMatrix() const;
     std::optional<int> pointUnderCursor(const EditorState& state, const glm::dvec2& cursor) const;
     void adjustWeight(EditorState& state, EditorCommands& commands, int logical, double factor) const;
+    // The soft selection's radius times `factor` (a drag's neighbourhood found again).
+    void scaleSoftRadius(EditorState& state, EditorCommands& commands, double factor) const;
     void dragInput(EditorState& state, EditorCommands& commands, const glm::dvec2& cursor);
 
     OrbitCamera camera_;

@@ -212,3 +212,51 @@ TEST_CASE("soft selection with mirror editing: the mirror side gets the mirrored
     CHECK(mirrored > 10);
     CHECK(copiesAgree(doc));
 }
+
+TEST_CASE("soft selection: the radius changed mid-drag finds the neighbourhood again", "[edit][soft]") {
+    FaceDocument doc = test::openGeneric();
+    EditHistory history(doc);
+    history.setCreases(kCreases);
+    REQUIRE(history.setSoftSelection({true, 1.0, Falloff::Linear, false}).ok());
+    const Surface<double>& nose = doc.surfaces()->features[sfNose].surface;
+    const int target = logicalAt(doc, sfNose, nose.rows / 2, nose.cols / 2);
+    const std::vector<glm::dvec3> before = doc.logicalPositions();
+    const auto movedNow = [&] {
+        int n = 0;
+        for (int l = 0; l < doc.logicalCount(); ++l) n += doc.position(l) != before[static_cast<size_t>(l)];
+        return n;
+    };
+    REQUIRE(history.beginDrag(std::vector<int>{target}).ok());
+    REQUIRE(history.updateDrag({0.2, 0, 0}).ok());
+    const int small = movedNow();
+    REQUIRE(history.setDragRadius(3.0).ok());
+    const int large = movedNow();
+    CHECK(large > small);
+    REQUIRE(history.setDragRadius(1.0).ok());
+    CHECK(movedNow() == small);  // the points the larger radius moved are back
+    CHECK_FALSE(history.setDragRadius(0).ok());
+    history.endDrag();
+    CHECK(history.undoDepth() == 1);
+    REQUIRE(history.undo().ok());
+    CHECK(movedNow() == 0);
+}
+
+TEST_CASE("a position drag sets its points, one undo step", "[edit][soft]") {
+    FaceDocument doc = test::openGeneric();
+    EditHistory history(doc);
+    const std::vector<int> points = {0, 1, 2};
+    const std::vector<glm::dvec3> before = doc.logicalPositions();
+    REQUIRE(history.beginPositionDrag(points).ok());
+    for (double t : {0.1, 0.2, 0.3}) {
+        std::vector<glm::dvec3> to;
+        for (int p : points) to.push_back(before[static_cast<size_t>(p)] + glm::dvec3(0, t, 0));
+        REQUIRE(history.updateDragPositions(to).ok());
+    }
+    CHECK_FALSE(history.updateDrag({1, 0, 0}).ok());  // not a moving drag
+    CHECK_FALSE(history.updateDragPositions(std::vector<glm::dvec3>(2)).ok());
+    history.endDrag();
+    CHECK(history.undoDepth() == 1);
+    CHECK(doc.position(1).y == Approx(before[1].y + 0.3));
+    REQUIRE(history.undo().ok());
+    CHECK(doc.position(1) == before[1]);
+}

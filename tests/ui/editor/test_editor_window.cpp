@@ -8,6 +8,9 @@
 #include <catch2/catch.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <glm/geometric.hpp>
+
+#include <cstdlib>
 #include <fstream>
 #include <regex>
 #include <set>
@@ -186,4 +189,43 @@ TEST_CASE("the compute path's adaptive grid is re-planned finer when the camera 
     // Three times closer: the samples must be about three times denser (engine/compute_grid.h's ladder).
     CHECK(grids[1] >= 41);
     CHECK(grids[1] <= 65);
+}
+
+TEST_CASE("the editor shapes the face as mimicface shape does, and a soft drag moves a neighbourhood",
+          "[editor][xvfb][shape]") {
+    const auto dir = editorScratch("shape");
+    const EditorRun run = runEditorScript(dir / "face.zsm",
+                                          "wait-frames 2\n"
+                                          "identity 0 1\n"
+                                          "proportion nose_width 0.5\n"
+                                          "save " + (dir / "shaped.zsm").string() +
+                                          "\n"
+                                          "undo\nundo\n"
+                                          "soft on\nsoft-radius 2\n"
+                                          "select surface 16 6 4\n"
+                                          "drag 0 40\n"
+                                          "save " + (dir / "soft.zsm").string() + "\nquit\n");
+    INFO(run.output);
+    REQUIRE(run.exitCode == 0);
+    auto shaped = readZsm((dir / "shaped.zsm").string());
+    REQUIRE(shaped.ok());
+    // The same face through the command line.
+    const std::string cli = "'" + std::string(MIMICFACE_EXE) + "' shape '" + (dir / "face.zsm").string() +
+                            "' --identity 0=1 --proportion nose_width=0.5 --out '" + (dir / "cli.zsm").string() +
+                            "' > /dev/null";
+    REQUIRE(std::system(cli.c_str()) == 0);
+    auto expected = readZsm((dir / "cli.zsm").string());
+    REQUIRE(expected.ok());
+    double largest = 0;
+    for (size_t s = 0; s < shaped->features.size(); ++s)
+        for (size_t k = 0; k < shaped->features[s].surface.controlPoints.size(); ++k)
+            largest = std::max(largest, glm::distance(glm::dvec3(cartesian(shaped->features[s].surface.controlPoints[k])),
+                                                      glm::dvec3(cartesian(expected->features[s].surface.controlPoints[k]))));
+    CHECK(largest < 1e-9);
+    // The soft drag moved the nose's neighbourhood, not one point.
+    auto document = FaceDocument::open((dir / "face.zsm").string());
+    auto soft = readZsm((dir / "soft.zsm").string());
+    REQUIRE(document.ok());
+    REQUIRE(soft.ok());
+    CHECK(changedPoints(*document->surfaces(), *soft).size() > 10);
 }
