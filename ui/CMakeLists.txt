@@ -17,6 +17,7 @@ add_executable(mimicface
   cmd_build_expressions.cpp
   cmd_build_identities.cpp
   cmd_shape.cpp
+  cmd_bench_shape.cpp
   cmd_render.cpp
   cmd_export.cpp
   expression_args.cpp

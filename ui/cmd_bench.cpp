@@ -164,11 +164,12 @@ int benchFit(CommandArgs args) {
 
 int runBench(CommandArgs args) {
     static constexpr const char* usage =
-        "usage: mimicface bench <cpu-eval|fit|gpu|playback> [--json]\n\n"
+        "usage: mimicface bench <cpu-eval|fit|gpu|playback|shape> [--json]\n\n"
         "  cpu-eval  CPU grid evaluation of a rational bicubic surface, points per second\n"
         "  fit       reverse computation of 34 curves, milliseconds\n"
         "  gpu       Vulkan compute evaluation, tessellated rendering, edit-to-result time\n"
-        "  playback  expression playback (timeline, GPU morphs, 1280x720 frames), fps\n";
+        "  playback  expression playback (timeline, GPU morphs, 1280x720 frames), fps\n"
+        "  shape     a soft drag and a shape slider, edit to frame; the identity baked or blended\n";
     if (args.empty()) throw UsageError(std::string("which benchmark?\n\n") + usage);
     if (args[0] == "--help" || args[0] == "-h") {
         std::fputs(usage, stdout);
@@ -178,6 +179,7 @@ int runBench(CommandArgs args) {
     if (args[0] == "fit") return benchFit(args.subspan(1));
     if (args[0] == "gpu") return benchGpu(args.subspan(1));
     if (args[0] == "playback") return benchPlayback(args.subspan(1));
+    if (args[0] == "shape") return benchShape(args.subspan(1));
     throw UsageError("unknown benchmark '" + args[0] + "'\n\n" + usage);
 }
 

@@ -86,10 +86,13 @@ Result<IdentityDisplacer> IdentityDisplacer::create(const FaceDocument& document
 
 std::vector<glm::dvec3> IdentityDisplacer::displacements(std::span<const double> dw) const {
     const size_t logicals = modes_ ? perMode_.size() / static_cast<size_t>(modes_) : 0;
+    const size_t modes = std::min(dw.size(), static_cast<size_t>(modes_));
     std::vector<glm::dvec3> out(logicals, glm::dvec3(0.0));
-    for (size_t m = 0; m < dw.size() && m < static_cast<size_t>(modes_); ++m) {
-        if (dw[m] == 0) continue;
-        for (size_t p = 0; p < logicals; ++p) out[p] += dw[m] * perMode_[p * static_cast<size_t>(modes_) + m];
+    for (size_t p = 0; p < logicals; ++p) {  // a point's modes lie side by side
+        const glm::dvec3* row = &perMode_[p * static_cast<size_t>(modes_)];
+        glm::dvec3 sum(0.0);
+        for (size_t m = 0; m < modes; ++m) sum += dw[m] * row[m];
+        out[p] = sum;
     }
     return out;
 }

@@ -1,20 +1,12 @@
 #include "ui/editor/frame_stats.h"
 
 #include "core/util/atomic_file.h"
+#include "core/util/statistics.h"
 #include "ui/cli/json.h"
 
 #include <algorithm>
 
 namespace mf {
-namespace {
-
-double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
-
-}  // namespace
 
 void FrameStats::frameDrawn(double ms, uint64_t frame, const Clock::time_point* editTime) {
     (editTime ? editMs_ : idleMs_).push_back(ms);
