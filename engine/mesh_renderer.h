@@ -1,5 +1,5 @@
 #pragma once
-// The compute path of the renderer (issue 4): the ComputeEvaluator's grid of evaluated vertices
+// The compute path of the renderer: the ComputeEvaluator's grid of evaluated vertices
 // per surface, drawn as indexed triangles, shaded by the same fragment stage as the tessellation
 // path. Evaluation runs only when the control points change (an edit, a morph blend); a frame that
 // only moves the camera just draws. Fixed density: each surface's grid of the evaluator.

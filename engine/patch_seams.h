@@ -1,6 +1,6 @@
 #pragma once
 // Which patch evaluates the vertices that patches of different surfaces share, so that the GPU
-// paths meet bitwise along every seam (issue 4). Edges and corners on a surface's boundary are
+// paths meet bitwise along every seam. Edges and corners on a surface's boundary are
 // matched by geometry: two edges match when their points at 0, 1/4, 1/2, 3/4 and 1 along them
 // agree (either way round) within 1e-7 of the model's size, corners when they coincide. The
 // lowest-numbered patch of each match owns it. The tessellation shaders then evaluate a shared

@@ -28,11 +28,11 @@ target_link_libraries(mimicface PRIVATE mimicface_io mimicface_engine mimicface_
 target_compile_definitions(mimicface PRIVATE MIMICFACE_GENERIC_FACE_ZSM="${PROJECT_SOURCE_DIR}/assets/generic_face.zsm")
 target_compile_definitions(mimicface PRIVATE MIMICFACE_EXPRESSIONS="${PROJECT_SOURCE_DIR}/assets/expressions.zex")
 
-# Face detection subcommands (core/detect, issue 6).
+# Face detection subcommands (core/detect).
 target_sources(mimicface PRIVATE cmd_detect.cpp)
 target_link_libraries(mimicface PRIVATE mimicface_detect)
 
-# The editor window (issue 5): GLFW + Dear ImGui 1.86 (Debian's libimgui-dev, whose static library
+# The editor window: GLFW + Dear ImGui 1.86 (Debian's libimgui-dev, whose static library
 # holds the GLFW and Vulkan backends) on the engine, with core/edit's window-free editing model.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
@@ -58,6 +58,6 @@ target_compile_definitions(mimicface_editor PRIVATE MIMICFACE_ASSETS_DIR="${PROJ
 target_sources(mimicface PRIVATE cmd_edit.cpp)
 target_link_libraries(mimicface PRIVATE mimicface_editor)
 
-# Expression playback and glTF export (issue 7): mimicface play, bench playback, export --gltf.
+# Expression playback and glTF export: mimicface play, bench playback, export --gltf.
 target_sources(mimicface PRIVATE cmd_play.cpp cmd_bench_playback.cpp cmd_export_gltf.cpp)
 target_link_libraries(mimicface PRIVATE mimicface_anim mimicface_gltf)

@@ -95,7 +95,7 @@ int benchGpu(CommandArgs args) {
                      "edges), and on compute grids 17, 25, 33, 65 and the editor's adaptive grid for this view\n"
                      "(the editing default), with triangles per frame; the default and an empty frame again\n"
                      "with MSAA 4x, as mimicface render draws them.\n"
-                     "MODEL defaults to the generic face, else issue 2's 8 x 8 benchmark surface.");
+                     "MODEL defaults to the generic face, else the 8 x 8 benchmark surface of bench cpu-eval.");
     parser.positional("MODEL", "a .zsm surface model", &modelPath, false);
     parser.option("device", "NAME|INDEX", "Vulkan device", &device);
     parser.flag("json", "print one JSON object", &json);

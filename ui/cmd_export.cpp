@@ -57,7 +57,7 @@ int runExport(CommandArgs args) {
     std::string modelPath, objPath, tess = "32", stepPath, igesPath, objNurbsPath, surfaceList, curvesPath, expression,
                                     expressionsPath = MIMICFACE_EXPRESSIONS;
     bool withCurves = false;
-    if (exportWantsGltf(args)) return exportGltf(args);  // --gltf: ui/cmd_export_gltf.cpp (issue 7)
+    if (exportWantsGltf(args)) return exportGltf(args);  // --gltf: ui/cmd_export_gltf.cpp
     ArgParser parser("export",
                      "Writes a ZSM surface model for other tools: as a triangulated Wavefront OBJ mesh evaluated by\n"
                      "the CPU reference (--obj: positions, normals, one object per surface named by its description),\n"

@@ -13,10 +13,10 @@ int runFitCurve(CommandArgs args);
 int runCheck(CommandArgs args);
 int runBench(CommandArgs args);
 int benchGpu(CommandArgs args);  // mimicface bench gpu
-int benchPlayback(CommandArgs args);
-int benchShape(CommandArgs args);     // mimicface bench shape (ui/cmd_bench_shape.cpp)  // mimicface bench playback (issue 7)
-int runPlay(CommandArgs args);        // mimicface play (issue 7)
-// mimicface export --gltf (issue 7, ui/cmd_export_gltf.cpp): its own options, reached from runExport.
+int benchPlayback(CommandArgs args);  // mimicface bench playback
+int benchShape(CommandArgs args);     // mimicface bench shape
+int runPlay(CommandArgs args);
+// mimicface export --gltf (ui/cmd_export_gltf.cpp): its own options, reached from runExport.
 bool exportWantsGltf(CommandArgs args);
 int exportGltf(CommandArgs args);
 int runRender(CommandArgs args);

@@ -38,7 +38,7 @@ public:
     virtual Status screenshot(const std::string& path) = 0;
     // Renders `count` frames (wait-frames); the editor's step() loop does it itself instead.
     virtual Status renderFrames(int /*count*/) { return {}; }
-    // Expressions (issue 7): a unit's weight, and playback of the timeline (after importing a Live
+    // Expressions: a unit's weight, and playback of the timeline (after importing a Live
     // Link CSV when `path` is not empty). Views without expressions refuse.
     virtual Status setExpression(const std::string& /*name*/, double /*weight*/) {
         return Error{"this view has no expressions"};

@@ -81,4 +81,4 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/detect/CMakeLists.txt)
 endif()
 
 add_subdirectory(edit)  # edit_tests: core/edit
-add_subdirectory(anim)  # anim_tests: core/anim, the Live Link importer (issue 7)
+add_subdirectory(anim)  # anim_tests: core/anim, the Live Link importer

@@ -96,7 +96,7 @@ TEST_CASE("a GPU-blended expressed face equals the CPU-posed face", "[engine][ex
 TEST_CASE("the fitted expression units blend on the GPU as on the CPU", "[engine][expressions]") {
     const std::string path = kAssets + "/expressions.zex";
     if (!std::filesystem::exists(path)) {
-        WARN("no " << path << " yet (issue 7's fit): only the synthetic units were checked");
+        WARN("no " << path << " yet (mimicface build-expressions writes it): only the synthetic units were checked");
         return;
     }
     auto context = test::gpuTestContext();

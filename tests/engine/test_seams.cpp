@@ -1,4 +1,4 @@
-// Watertightness across surfaces (issue 4): the vertices that two surfaces of the generic face
+// Watertightness across surfaces: the vertices that two surfaces of the generic face
 // produce along their shared edges are identical, bit for bit, in the tessellation path at fixed
 // and adaptive levels and in the compute path.
 

@@ -1,4 +1,4 @@
-# Reads the CAD export (STEP, IGES) back with OpenCASCADE, an independent kernel (issue 8). OCCT is
+# Reads the CAD export (STEP, IGES) back with OpenCASCADE, an independent kernel. OCCT is
 # a test dependency only: the product does not link it. scripts/setup installs it
 # (libocct-data-exchange-dev, libocct-modeling-algorithms-dev); without it this binary is skipped.
 find_package(OpenCASCADE QUIET)

@@ -46,7 +46,7 @@ mimicface_cli_test(NAME bench.cpu-eval EXIT 0 MATCH "\"positions_float_pts_per_s
                    COMMAND bench cpu-eval --grid 32 --json)
 mimicface_cli_test(NAME bench.fit EXIT 0 MATCH "\"fit_34_curves_ms\":[0-9]" COMMAND bench fit --json)
 
-# mimicface check (ZCM/ZSM validation, issue 3): valid files exit 0, malformed ones 1 with their errors.
+# mimicface check (ZCM/ZSM validation): valid files exit 0, malformed ones 1 with their errors.
 set(io_data ${PROJECT_SOURCE_DIR}/tests/core/io/data)
 set(io_corpus ${PROJECT_SOURCE_DIR}/tests/core/io/corpus)
 mimicface_cli_test(NAME check.valid-zcm EXIT 0 MATCH "valid ZCM curve model, 1 curve.curve 0 .line.: degree 3, 4 control points, 8 knots"
@@ -83,7 +83,7 @@ mimicface_cli_test(NAME build-generic.build EXIT 0 MATCH "34 curves through .* 2
                            --curves ${face}/generic_face_curves.txt --surfaces ${face}/generic_face_surfaces.txt
                            --out ${CMAKE_CURRENT_BINARY_DIR}/generic)
 
-# build-expressions and render --expression (issue 7's expression units, README "Expressions").
+# build-expressions and render --expression (README "Expressions").
 set(face_inputs --model ${face}/generic_face.zsm --scan ${face}/third_party/ict-face/neutral_face.obj
                 --landmarks ${face}/third_party/ict-face/landmarks.json --curves ${face}/generic_face_curves.txt
                 --surfaces ${face}/generic_face_surfaces.txt)
@@ -120,7 +120,7 @@ mimicface_cli_test(NAME export.no-obj EXIT 2 MATCH "--obj OUT.obj is required" C
 mimicface_cli_test(NAME export.bad-tess EXIT 2 MATCH "--tess: 1 is outside" COMMAND export x.zsm --obj y.obj --tess 1)
 mimicface_cli_test(NAME export.missing-model EXIT 1 MATCH "/no/model.zsm: no such file" COMMAND export /no/model.zsm --obj y.obj)
 
-# CAD export (issue 8): STEP, IGES, OBJ free-form; OpenCASCADE reads them back in tests/interop.
+# CAD export: STEP, IGES, OBJ free-form; OpenCASCADE reads them back in tests/interop.
 set(zsm ${PROJECT_SOURCE_DIR}/assets/generic_face.zsm)
 mimicface_cli_test(NAME export.step EXIT 0 MATCH "wrote .*face.stp: STEP AP214, 21 surfaces, 34 curves"
                    COMMAND export ${zsm} --step ${CMAKE_CURRENT_BINARY_DIR}/face.stp --with-curves)
@@ -161,7 +161,7 @@ mimicface_cli_test(NAME eval.bad-uv EXIT 2 MATCH "--uv: expected u,v, got '0.5'"
 mimicface_cli_test(NAME eval.nothing EXIT 2 MATCH "give one of --surface ID.NAME --uv u,v or --curve ID.NAME --u u"
                    COMMAND eval ${zsm})
 
-# fidelity (issue 3): the generic face against the ICT scan by default; G0 to rounding (~1e-15 cm).
+# fidelity: the generic face against the ICT scan by default; G0 to rounding (~1e-15 cm).
 mimicface_cli_test(NAME fidelity.generic-face EXIT 0
                    MATCH "\"rms_cm\":0\\.[0-9]+,\"max_cm\":[0-9.]+.*\"g0_max_cm\":([0-9.]+e-1[0-9]|0),\"g1_max_deg\":[0-9.]+,\"g1_median_deg\":[0-9.]+.*\"vertices_used\":[0-9]+.*\"surfaces\":..\"id\":0,.*\"name\":\"Nostril\""
                    COMMAND fidelity --json)
@@ -189,7 +189,7 @@ add_test(NAME cli.edit.no-display
          COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY $<TARGET_FILE:mimicface> edit)
 set_tests_properties(cli.edit.no-display PROPERTIES PASS_REGULAR_EXPRESSION "no display.*mimicface render")
 
-# Expression playback and glTF export (issue 7).
+# Expression playback and glTF export.
 set(capture ${samples}/livelink_all_blendshapes_sweep.csv)
 mimicface_cli_test(NAME play.frames EXIT 0 MATCH "capture .*3660 frames at 60 fps.*wrote 3 frames \\(96x64, 2 fps.*validation: 0 errors"
                    COMMAND play ${capture} --out ${CMAKE_CURRENT_BINARY_DIR}/play --fps 2 --size 96x64 --start 18 --end 19.5 --validate)
@@ -221,7 +221,7 @@ add_test(NAME cli.play.video
                  $<TARGET_FILE:mimicface> ${capture} ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli.play.video PROPERTIES SKIP_RETURN_CODE 77)
 
-# render --show / --path (issue 4): lines, points and the compute path, validated.
+# render --show / --path: lines, points and the compute path, validated.
 mimicface_cli_test(NAME render.show EXIT 0 MATCH "validation: 0 errors"
                    COMMAND render --out ${CMAKE_CURRENT_BINARY_DIR}/show.png --size 320x200 --show surfaces,curves,net,points,axes --validate)
 mimicface_cli_test(NAME render.compute-path EXIT 0 MATCH "validation: 0 errors"

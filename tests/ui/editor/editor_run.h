@@ -1,5 +1,5 @@
 #pragma once
-// Runs the real editor window under Xvfb with an edit script (tests of issue 5): the same binary
+// Runs the real editor window under Xvfb with an edit script: the same binary
 // and code paths a user gets, driven by `mimicface edit --script`, with validation on.
 
 #include <filesystem>

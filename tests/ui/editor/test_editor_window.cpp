@@ -1,4 +1,4 @@
-// The editor window under Xvfb: drag, save, undo, mirror, screenshot (issue 5's testability list).
+// The editor window under Xvfb: drag, save, undo, mirror, screenshot, shaping, soft drags.
 
 #include "core/edit/face_document.h"
 #include "core/util/atomic_file.h"
